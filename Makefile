@@ -1,0 +1,54 @@
+# vfo: the README's commands. Every set-up step for a fresh Debian 12 machine lives here.
+SHELL := /bin/bash
+VENV := .venv
+PY := $(VENV)/bin/python
+PIP := $(VENV)/bin/pip
+APT_PACKAGES := build-essential cmake pkg-config libeigen3-dev libgtest-dev libgmock-dev \
+                libglib2.0-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev iproute2 python3-venv
+CPP_BUILD := build/cpp
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: all deps venv install cpp cpp-test py-test test demo bench clean
+
+all: install cpp
+
+# Debian packages, installed only when missing (apt-get update first only if needed).
+deps:
+	@missing=$$(for p in $(APT_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing Debian packages:" $$missing; \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing \
+	    || { $(SUDO) apt-get update -q && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing; }; \
+	fi
+
+$(VENV)/.stamp: pyproject.toml | deps
+	python3 -m venv $(VENV)
+	$(PIP) install -q --upgrade pip
+	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" "lcm==1.5.3" numpy matplotlib pytest cmake ninja
+	touch $@
+
+venv: $(VENV)/.stamp
+
+# The Python package (extension vfo_py._core, vfo_lcm, the vfo programs) into the venv.
+install: venv
+	$(PIP) install -q --no-build-isolation ".[test]"
+
+# The C++ library, programs and GoogleTest suite, configured against the venv's lcm wheel.
+cpp: venv
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake -S . -B $(CPP_BUILD) -G Ninja -DVFO_BUILD_TESTS=ON \
+	  -DPython_EXECUTABLE=$(CURDIR)/$(PY) -DCMAKE_BUILD_TYPE=Release
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build $(CPP_BUILD) -j2
+
+cpp-test: cpp
+	cd $(CPP_BUILD) && PATH=$(CURDIR)/$(VENV)/bin:$$PATH ctest --output-on-failure -j2
+
+py-test: install
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) -m pytest -q
+
+test: cpp-test py-test
+
+demo: install
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) -m vfo_py.demo
+
+clean:
+	rm -rf build $(VENV) results

@@ -1,0 +1,30 @@
+# vfo_core: everything but the programs and the bindings. Sources are globbed per topic folder
+# so that a new component is one new .hpp/.cpp pair; CONFIGURE_DEPENDS re-globs on build.
+file(GLOB_RECURSE VFO_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/math/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/util/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/trajectory/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/control/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/estimation/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/loop/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/config/*.cpp)
+
+add_library(vfo_core STATIC ${VFO_CORE_SOURCES})
+add_library(vfo::core ALIAS vfo_core)
+target_compile_features(vfo_core PUBLIC cxx_std_17)
+target_include_directories(vfo_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(vfo_core PUBLIC Eigen3::Eigen)
+target_compile_options(vfo_core PRIVATE -Wall -Wextra -Wpedantic)
+
+# The LCM driver (vfo::lcm_driver) links the generated message types and liblcm.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/lcm/CMakeLists.txt)
+  add_subdirectory(src/lcm)
+endif()
+if(VFO_BUILD_PYTHON)
+  add_subdirectory(bindings)
+endif()
+if(VFO_BUILD_APPS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
+  add_subdirectory(apps)
+endif()

@@ -1,0 +1,82 @@
+#include "bindings.hpp"
+#include "vfo/estimation/kalman_axis.hpp"
+#include "vfo/estimation/pose_filter.hpp"
+#include "vfo/estimation/skid_slip_estimator.hpp"
+
+namespace py = pybind11;
+
+namespace vfo::bindings {
+
+void bind_estimation(py::module_& m) {
+  StructBinder<KalmanAxisParams>(m, "KalmanAxisParams", "Noise model of one filter axis (27)-(28).")
+      .field("sigma_q", &KalmanAxisParams::sigma_q)
+      .field("sigma_v", &KalmanAxisParams::sigma_v)
+      .field("sigma_a", &KalmanAxisParams::sigma_a)
+      .field("sigma_y", &KalmanAxisParams::sigma_y)
+      .field("initial_sigma_v", &KalmanAxisParams::initial_sigma_v)
+      .field("initial_sigma_a", &KalmanAxisParams::initial_sigma_a)
+      .done();
+
+  py::class_<KalmanAxis>(m, "KalmanAxis", "Kalman filter of one pose coordinate, state [q, v, a].")
+      .def(py::init<const KalmanAxisParams&>(), py::arg("params") = KalmanAxisParams{})
+      .def("initialise", &KalmanAxis::initialise, py::arg("y"))
+      .def("predict", &KalmanAxis::predict, py::arg("T"))
+      .def("correct", &KalmanAxis::correct, py::arg("y"))
+      .def("predicted", &KalmanAxis::predicted, py::arg("T"))
+      .def_property_readonly("initialised", &KalmanAxis::initialised)
+      .def_property_readonly("state", &KalmanAxis::state)
+      .def_property_readonly("covariance", &KalmanAxis::covariance)
+      .def_property_readonly("params", &KalmanAxis::params)
+      .def_static("transition", &KalmanAxis::transition, py::arg("T"));
+
+  py::enum_<FrameStatus>(m, "FrameStatus")
+      .value("INITIALISED", FrameStatus::kInitialised)
+      .value("ACCEPTED", FrameStatus::kAccepted)
+      .value("PREDICTED_ONLY", FrameStatus::kPredictedOnly)
+      .value("REJECTED_TIMESTAMP", FrameStatus::kRejectedTimestamp);
+
+  StructBinder<PoseFilterParams>(m, "PoseFilterParams", "Noise models of the theta and x/y axes.")
+      .field("theta", &PoseFilterParams::theta)
+      .field("position", &PoseFilterParams::position)
+      .done();
+
+  py::class_<PoseFilter>(m, "PoseFilter", "Three Kalman axes for theta, x, y with theta unwrapping.")
+      .def(py::init<const PoseFilterParams&>(), py::arg("params") = PoseFilterParams{})
+      .def("update", &PoseFilter::update, py::arg("t"), py::arg("theta"), py::arg("x"), py::arg("y"))
+      .def("predict_to", &PoseFilter::predict_to, py::arg("t"))
+      .def("reset", &PoseFilter::reset)
+      .def_property_readonly("initialised", &PoseFilter::initialised)
+      .def_property_readonly("time", &PoseFilter::time)
+      .def_property_readonly("pose", &PoseFilter::pose)
+      .def_property_readonly("velocity", &PoseFilter::velocity)
+      .def_property_readonly("acceleration", &PoseFilter::acceleration)
+      .def("axis", &PoseFilter::axis, py::arg("i"), py::return_value_policy::reference_internal);
+
+  StructBinder<SkidSlipEstimatorParams>(m, "SkidSlipEstimatorParams",
+                                        "Cautious coefficients (paper: 0.45, 0.4, 0.4) and T_f.")
+      .field("delta_omega", &SkidSlipEstimatorParams::delta_omega)
+      .field("delta_x", &SkidSlipEstimatorParams::delta_x)
+      .field("delta_y", &SkidSlipEstimatorParams::delta_y)
+      .field("u2_rate_time_constant", &SkidSlipEstimatorParams::u2_rate_time_constant, "[s]")
+      .field("align_to_filter_time", &SkidSlipEstimatorParams::align_to_filter_time)
+      .done();
+
+  StructBinder<SkidSlipEstimate>(m, "SkidSlipEstimate", "Estimate (29)-(33) and its local frame.")
+      .field("slip", &SkidSlipEstimate::slip)
+      .field("v_s_local", &SkidSlipEstimate::v_s_local)
+      .field("du2_filtered", &SkidSlipEstimate::du2_filtered)
+      .done();
+
+  py::class_<SkidSlipEstimator>(m, "SkidSlipEstimator", "Skid-slip estimator (29)-(33).")
+      .def(py::init<const SkidSlipEstimatorParams&>(), py::arg("params") = SkidSlipEstimatorParams{})
+      .def("estimate", &SkidSlipEstimator::estimate, py::arg("filter"))
+      .def("record_control", &SkidSlipEstimator::record_control, py::arg("t"), py::arg("u1"),
+           py::arg("u2"))
+      .def("reset", &SkidSlipEstimator::reset)
+      .def_property_readonly("u1_previous", &SkidSlipEstimator::u1_previous)
+      .def_property_readonly("u2_previous", &SkidSlipEstimator::u2_previous)
+      .def_property_readonly("du2_filtered", &SkidSlipEstimator::du2_filtered)
+      .def_property_readonly("params", &SkidSlipEstimator::params);
+}
+
+}  // namespace vfo::bindings

@@ -1,0 +1,128 @@
+#pragma once
+/// @file
+/// Dynamic simulation of the MTv3 differentially driven robot (Michałek et al. 2009, Sec. 4.1):
+/// planar rigid body, two driven wheels with on-board wheel-speed PI loops on geared DC motors,
+/// creep-law wheel–ground friction (see ground.hpp) and a passive sliding support. It is the
+/// "true" robot that produces the skid-slip velocity v_s of the paper's model (2).
+///
+/// Frames: body frame at the wheel-axle midpoint P, x forward, y to the left. The pose
+/// q = [θ, x, y] is that of P (the point of the kinematic model (1)); θ is continuous.
+
+#include <Eigen/Core>
+
+#include "vfo/plant/ground.hpp"
+
+namespace vfo {
+
+/// Physical and numerical parameters. Defaults describe a robot of the MTv3's class: a
+/// two-wheeled robot fitting a 7.5 cm cube with small geared DC motors.
+struct Mtv3Params {
+  // --- body ---
+  double mass = 0.35;            // [kg] small robot with motors, batteries, radio and LED marker mast: 0.3–0.4 kg class
+  double yaw_inertia = 2.9e-4;   // [kg m^2] about the CoM: uniform 7 cm × 7 cm box, m(a²+b²)/12
+  double com_offset = -0.006;    // [m] CoM ahead (+) of the axle; slightly behind, towards the support (batteries)
+  double support_x = -0.03;      // [m] passive support (skid/caster) position ahead (+) of the axle; rear skid inside the 7.5 cm footprint
+  double gravity = 9.81;         // [m/s^2]
+  // --- wheels (the same for both) ---
+  double wheel_radius = 0.02;    // [m] r of u1 = r(ωR−ωL)/b, u2 = r(ωR+ωL)/2
+  double track_width = 0.066;    // [m] b, wheel contact distance; fits the 7.5 cm cube
+  double wheel_inertia = 1e-5;   // [kg m^2] wheel (~2e-6) + gear ratio² × rotor (30² × ~9e-9), about the wheel axis
+  double wheel_damping = 1e-5;   // [N m s/rad] gearbox viscous loss at the wheel: ~1 % of stall torque at 50 rad/s
+  // --- motors (torque at the wheel, after the gearbox) ---
+  double stall_torque = 0.05;    // [N m] current-limited torque; class of a 6 V 30:1 micro metal gearmotor (~0.06 N m)
+  double free_speed = 100.0;     // [rad/s] no-load speed at full voltage (~1000 rpm): back-EMF limit, allows ≥ 60 rad/s
+  double motor_time_constant = 0.002;  // [s] lag from torque demand to torque (current loop, PWM filter)
+  // --- on-board wheel-speed PI loops (torque demand = kp e + ki ∫e) ---
+  double pi_kp = 0.008;          // [N m s/rad] bandwidth kp/(J + m r²/2) ≈ 100 rad/s on a loaded wheel; ~550 rad/s, 40° margin, on a free one
+  double pi_ki = 0.16;           // [N m/rad] PI zero at ki/kp = 20 rad/s, well below the bandwidth
+  double pi_antiwindup = 50.0;   // [1/s] back-calculation rate pulling the integrator back while the torque saturates
+  // --- integration ---
+  double dt = 1e-3;              // [s] maximum RK4 step (≥ 1 kHz); stiff grounds are sub-stepped automatically
+};
+
+/// True skid-slip velocity of the paper's model (2), v_s = q̇ − G(q)u, G(q)u = [u1, u2 cosθ, u2 sinθ].
+/// (Named apart from vfo::SkidSlip of control/skid_slip.hpp, the controller's input.)
+struct TrueSkidSlip {
+  double omega_s = 0.0;                                  // [rad/s] yaw-rate disturbance ω_s, u from the wheel command
+  Eigen::Vector2d v_s = Eigen::Vector2d::Zero();         // [m/s] driving component v_s* (global frame), u from the command
+  Eigen::Vector2d v_s_local = Eigen::Vector2d::Zero();   // [m/s] R(θ)ᵀ v_s*: [longitudinal, lateral] (paper Figs. 6, 11, 16)
+  double delta_s = 0.0;                                  // [rad] skid-slip angle of A1: wrap(atan2(ẏ,ẋ) − θ); 0 when ‖q̇*‖ ≈ 0
+  double omega_s_wheels = 0.0;                           // [rad/s] as omega_s, u from the measured wheel speeds
+  Eigen::Vector2d v_s_wheels = Eigen::Vector2d::Zero();  // [m/s] as v_s, u from the measured wheel speeds
+  Eigen::Vector2d v_s_local_wheels = Eigen::Vector2d::Zero();  // [m/s] as v_s_local, u from the measured wheel speeds
+};
+
+/// The simulated robot. Per-step calls (set_wheel_command, advance and the getters) neither
+/// allocate nor throw.
+class Mtv3Plant {
+ public:
+  /// Number of continuous states: θ, CoM position (2), CoM velocity (2, global), yaw rate,
+  /// wheel speeds (2), motor torques (2), PI integrators (2).
+  static constexpr int kStateSize = 12;
+  using State = Eigen::Matrix<double, kStateSize, 1>;
+
+  /// Builds the plant at rest at the origin.
+  /// @throws std::invalid_argument naming the first invalid field of `params` or `ground`.
+  explicit Mtv3Plant(const Mtv3Params& params = {}, const GroundParams& ground = ground_preset("A"));
+
+  /// Restarts at pose q0 = [θ, x, y] of the axle midpoint, time 0, rolling without slip at
+  /// `forward_speed` [m/s] and `yaw_rate` [rad/s]; the wheel command is set to the matching
+  /// wheel speeds and each PI integrator to the torque that cancels the gearbox loss.
+  void reset(const Eigen::Vector3d& q0, double forward_speed = 0.0, double yaw_rate = 0.0);
+
+  /// Sets the PI set-points [rad/s], held until the next call (zero-order hold).
+  void set_wheel_command(double omega_left, double omega_right);
+
+  /// Disables (false) or enables the motors; disabled motors give zero torque (coasting) and
+  /// the PI integrators are frozen.
+  void set_drive_enabled(bool enabled) { drive_enabled_ = enabled; }
+
+  /// Integrates over `duration` [s] with RK4 steps of integration_step(); a remainder shorter
+  /// than a step is covered by one shorter step, so time() advances by exactly `duration`.
+  /// A non-positive or non-finite duration does nothing.
+  void advance(double duration);
+
+  /// Changes the ground (e.g. between experiments) and re-derives the integration step.
+  /// @throws std::invalid_argument naming the first invalid field.
+  void set_ground(const GroundParams& ground);
+
+  double time() const { return time_; }  // [s]
+  /// Pose q = [θ, x, y] of the axle midpoint; θ continuous [rad], x, y [m].
+  Eigen::Vector3d pose() const;
+  /// q̇ = [θ̇, ẋ, ẏ] of the axle midpoint in the global frame [rad/s, m/s, m/s].
+  Eigen::Vector3d pose_rate() const;
+  /// Measured (encoder) wheel speeds [ω_L, ω_R] [rad/s].
+  Eigen::Vector2d wheel_speeds() const { return state_.segment<2>(kWheelL); }
+  /// Current PI set-points [ω_L, ω_R] [rad/s].
+  Eigen::Vector2d wheel_command() const { return command_; }
+  /// Motor torques at the wheels [τ_L, τ_R] [N m].
+  Eigen::Vector2d motor_torques() const { return state_.segment<2>(kTorqueL); }
+  /// True skid-slip of model (2) relative to the wheel command (and to the measured wheels).
+  TrueSkidSlip skid_slip() const;
+  /// Static normal loads [left wheel, right wheel, support] [N].
+  Eigen::Vector3d normal_loads() const { return normal_; }
+  /// RK4 step actually used [s]: Mtv3Params.dt divided into equal sub-steps so that the fastest
+  /// contact mode of the ground has |λ| h ≲ 1 (RK4 is stable to 2.78).
+  double integration_step() const { return step_; }
+  const Mtv3Params& params() const { return params_; }
+  const GroundParams& ground() const { return ground_; }
+  const State& state() const { return state_; }
+
+ private:
+  enum Index { kTheta = 0, kComX, kComY, kVelX, kVelY, kYawRate, kWheelL, kWheelR,
+               kTorqueL, kTorqueR, kIntegralL, kIntegralR };
+
+  State derivative(const State& s) const;
+  void rk4_step(double h);
+
+  Mtv3Params params_;
+  GroundParams ground_;
+  Eigen::Vector3d normal_ = Eigen::Vector3d::Zero();  // [N] left, right, support
+  double step_ = 1e-3;                                // [s]
+  State state_ = State::Zero();
+  Eigen::Vector2d command_ = Eigen::Vector2d::Zero();  // [rad/s]
+  bool drive_enabled_ = true;
+  double time_ = 0.0;  // [s]
+};
+
+}  // namespace vfo

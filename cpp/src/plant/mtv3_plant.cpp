@@ -1,0 +1,248 @@
+#include "vfo/plant/mtv3_plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "vfo/math/angles.hpp"
+#include "vfo/util/validate.hpp"
+
+namespace vfo {
+namespace {
+
+// Below this speed the direction of q̇* (and so δ_s) is not meaningful.
+constexpr double kStillSpeed = 1e-3;  // [m/s]
+
+// Bound on (eigenvalue estimate) × h. The estimate of set_ground() is 2–4× the true fastest
+// |λ| (checked with a numerical Jacobian on all presets), so the true |λ| h stays ≈ 0.5–1, where
+// RK4 (stable to 2.78) is still accurate for these damped contact modes.
+constexpr double kStepTimesRate = 2.0;
+
+void validate(const Mtv3Params& p) {
+  require_positive("Mtv3Params.mass", p.mass);
+  require_positive("Mtv3Params.yaw_inertia", p.yaw_inertia);
+  require_finite("Mtv3Params.com_offset", p.com_offset);
+  require_finite("Mtv3Params.support_x", p.support_x);
+  if (p.support_x == 0.0) throw std::invalid_argument("Mtv3Params.support_x must be non-zero, got 0");
+  // Statics: the support carries m g d / x_s, which must lie in [0, m g) for all three
+  // contacts to push on the ground, i.e. the CoM lies between the axle and the support.
+  const double support_share = p.com_offset / p.support_x;
+  if (!(support_share >= 0.0 && support_share < 1.0)) {
+    std::ostringstream msg;
+    msg << "Mtv3Params.com_offset must lie between the axle and support_x (0 <= com_offset/support_x < 1), got "
+        << "com_offset=" << p.com_offset << ", support_x=" << p.support_x;
+    throw std::invalid_argument(msg.str());
+  }
+  require_positive("Mtv3Params.gravity", p.gravity);
+  require_positive("Mtv3Params.wheel_radius", p.wheel_radius);
+  require_positive("Mtv3Params.track_width", p.track_width);
+  require_positive("Mtv3Params.wheel_inertia", p.wheel_inertia);
+  require_non_negative("Mtv3Params.wheel_damping", p.wheel_damping);
+  require_positive("Mtv3Params.stall_torque", p.stall_torque);
+  require_positive("Mtv3Params.free_speed", p.free_speed);
+  require_positive("Mtv3Params.motor_time_constant", p.motor_time_constant);
+  require_positive("Mtv3Params.pi_kp", p.pi_kp);
+  require_non_negative("Mtv3Params.pi_ki", p.pi_ki);
+  require_non_negative("Mtv3Params.pi_antiwindup", p.pi_antiwindup);
+  require_positive("Mtv3Params.dt", p.dt);
+  require_in_range("Mtv3Params.dt (integration at >= 1 kHz)", p.dt, 0.0, 1e-3);
+}
+
+void validate(const GroundParams& g) {
+  require_positive("GroundParams.mu", g.mu);
+  require_positive("GroundParams.creep_longitudinal", g.creep_longitudinal);
+  require_positive("GroundParams.creep_lateral", g.creep_lateral);
+  require_non_negative("GroundParams.support_mu", g.support_mu);
+  require_positive("GroundParams.support_creep", g.support_creep);
+}
+
+// Creep law of ground.hpp: F = −μN tanh(|s̃|) s̃/|s̃| with s̃ = (s_x/c_x, s_y/c_y).
+Eigen::Vector2d creep_force(const Eigen::Vector2d& slip, double max_force, double creep_x, double creep_y) {
+  const Eigen::Vector2d scaled(slip.x() / creep_x, slip.y() / creep_y);
+  const double n = scaled.norm();
+  // tanh(n)/n → 1 − n²/3 near 0; the series avoids 0/0 and is exact to double precision there.
+  const double gain = n < 1e-4 ? 1.0 - n * n / 3.0 : std::tanh(n) / n;
+  return -max_force * gain * scaled;
+}
+
+// Velocity, in the body frame, of the body point `arm` (body frame, from the CoM).
+Eigen::Vector2d point_velocity(const Eigen::Vector2d& com_velocity_body, double yaw_rate,
+                               const Eigen::Vector2d& arm) {
+  return {com_velocity_body.x() - yaw_rate * arm.y(), com_velocity_body.y() + yaw_rate * arm.x()};
+}
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& f) { return a.x() * f.y() - a.y() * f.x(); }
+
+}  // namespace
+
+Mtv3Plant::Mtv3Plant(const Mtv3Params& params, const GroundParams& ground) : params_(params) {
+  validate(params_);
+  const double weight = params_.mass * params_.gravity;
+  const double support_load = weight * params_.com_offset / params_.support_x;
+  normal_ = {(weight - support_load) / 2.0, (weight - support_load) / 2.0, support_load};
+  set_ground(ground);
+  reset(Eigen::Vector3d::Zero());
+}
+
+void Mtv3Plant::set_ground(const GroundParams& ground) {
+  validate(ground);
+  ground_ = ground;
+  // Upper bound on the fastest eigenvalue: the trace of (contact stiffness × mobility of each
+  // contact direction) plus the drive-loop rates, with the creep slope μN/v_creep at zero slip.
+  const Mtv3Params& p = params_;
+  const double d = p.com_offset;
+  const double half_b = p.track_width / 2.0;
+  const double lever_s = p.support_x - d;
+  const double k_long = ground_.mu * normal_[0] / ground_.creep_longitudinal;
+  const double k_lat = ground_.mu * normal_[0] / ground_.creep_lateral;
+  const double k_support = ground_.support_mu * normal_[2] / ground_.support_creep;
+  const double mob_long = 1.0 / p.mass + (half_b * half_b + d * d) / p.yaw_inertia +
+                          p.wheel_radius * p.wheel_radius / p.wheel_inertia;
+  const double mob_lat = 1.0 / p.mass + d * d / p.yaw_inertia;
+  const double mob_support = 2.0 / p.mass + lever_s * lever_s / p.yaw_inertia;
+  const double rate = 2.0 * (k_long * mob_long + k_lat * mob_lat) + k_support * mob_support +
+                      1.0 / p.motor_time_constant + p.pi_kp / p.wheel_inertia + p.pi_antiwindup;
+  const double substeps = std::max(1.0, std::ceil(p.dt * rate / kStepTimesRate));
+  step_ = p.dt / substeps;
+}
+
+void Mtv3Plant::reset(const Eigen::Vector3d& q0, double forward_speed, double yaw_rate) {
+  const double th = q0[0];
+  const double c = std::cos(th);
+  const double s = std::sin(th);
+  const double d = params_.com_offset;
+  const double r = params_.wheel_radius;
+  const double half_b = params_.track_width / 2.0;
+  state_.setZero();
+  state_[kTheta] = th;
+  state_[kComX] = q0[1] + d * c;
+  state_[kComY] = q0[2] + d * s;
+  // CoM velocity = axle velocity + ω × (R d e_x).
+  state_[kVelX] = forward_speed * c - yaw_rate * d * s;
+  state_[kVelY] = forward_speed * s + yaw_rate * d * c;
+  state_[kYawRate] = yaw_rate;
+  command_ = {(forward_speed - yaw_rate * half_b) / r, (forward_speed + yaw_rate * half_b) / r};
+  state_.segment<2>(kWheelL) = command_;
+  // Steady torque of pure rolling: the gearbox loss (support drag is left to the PI loop).
+  state_.segment<2>(kTorqueL) = params_.wheel_damping * command_;
+  state_.segment<2>(kIntegralL) = state_.segment<2>(kTorqueL);
+  time_ = 0.0;
+}
+
+void Mtv3Plant::set_wheel_command(double omega_left, double omega_right) {
+  command_ = {omega_left, omega_right};
+}
+
+Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
+  const Mtv3Params& p = params_;
+  const double c = std::cos(x[kTheta]);
+  const double s = std::sin(x[kTheta]);
+  const double w = x[kYawRate];
+  const double r = p.wheel_radius;
+  const double half_b = p.track_width / 2.0;
+  const Eigen::Vector2d vel_body(c * x[kVelX] + s * x[kVelY], -s * x[kVelX] + c * x[kVelY]);
+
+  // Arms from the CoM (body frame) of the left wheel, right wheel and support contacts.
+  const Eigen::Vector2d arm_l(-p.com_offset, half_b);
+  const Eigen::Vector2d arm_r(-p.com_offset, -half_b);
+  const Eigen::Vector2d arm_s(p.support_x - p.com_offset, 0.0);
+  const Eigen::Vector2d rim_l(r * x[kWheelL], 0.0);
+  const Eigen::Vector2d rim_r(r * x[kWheelR], 0.0);
+  const Eigen::Vector2d f_l = creep_force(point_velocity(vel_body, w, arm_l) - rim_l, ground_.mu * normal_[0],
+                                          ground_.creep_longitudinal, ground_.creep_lateral);
+  const Eigen::Vector2d f_r = creep_force(point_velocity(vel_body, w, arm_r) - rim_r, ground_.mu * normal_[1],
+                                          ground_.creep_longitudinal, ground_.creep_lateral);
+  const Eigen::Vector2d f_s = creep_force(point_velocity(vel_body, w, arm_s), ground_.support_mu * normal_[2],
+                                          ground_.support_creep, ground_.support_creep);
+  const Eigen::Vector2d f_body = f_l + f_r + f_s;
+
+  State dx;
+  dx[kTheta] = w;
+  dx[kComX] = x[kVelX];
+  dx[kComY] = x[kVelY];
+  dx[kVelX] = (c * f_body.x() - s * f_body.y()) / p.mass;
+  dx[kVelY] = (s * f_body.x() + c * f_body.y()) / p.mass;
+  dx[kYawRate] = (cross(arm_l, f_l) + cross(arm_r, f_r) + cross(arm_s, f_s)) / p.yaw_inertia;
+
+  const double ground_torque[2] = {-r * f_l.x(), -r * f_r.x()};
+  for (int i = 0; i < 2; ++i) {
+    const double speed = x[kWheelL + i];
+    const double torque = x[kTorqueL + i];
+    dx[kWheelL + i] = (torque + ground_torque[i] - p.wheel_damping * speed) / p.wheel_inertia;
+    if (!drive_enabled_) {
+      dx[kTorqueL + i] = -torque / p.motor_time_constant;
+      dx[kIntegralL + i] = 0.0;
+      continue;
+    }
+    // DC-motor envelope at full voltage: back-EMF shrinks the driving torque linearly to zero
+    // at free_speed; the current limit caps both directions at stall_torque.
+    const double upper = std::clamp(p.stall_torque * (1.0 - speed / p.free_speed), -p.stall_torque, p.stall_torque);
+    const double lower = std::clamp(-p.stall_torque * (1.0 + speed / p.free_speed), -p.stall_torque, p.stall_torque);
+    const double error = command_[i] - speed;
+    const double demand = p.pi_kp * error + x[kIntegralL + i];
+    const double applied = std::clamp(demand, lower, upper);
+    dx[kTorqueL + i] = (applied - torque) / p.motor_time_constant;
+    dx[kIntegralL + i] = p.pi_ki * error + p.pi_antiwindup * (applied - demand);
+  }
+  return dx;
+}
+
+void Mtv3Plant::rk4_step(double h) {
+  const State k1 = derivative(state_);
+  const State k2 = derivative(state_ + 0.5 * h * k1);
+  const State k3 = derivative(state_ + 0.5 * h * k2);
+  const State k4 = derivative(state_ + h * k3);
+  state_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+void Mtv3Plant::advance(double duration) {
+  if (!(duration > 0.0) || !std::isfinite(duration)) return;
+  // The small tolerance absorbs rounding of durations that are whole multiples of the step.
+  const long full_steps = static_cast<long>(std::floor(duration / step_ + 1e-6));
+  for (long k = 0; k < full_steps; ++k) rk4_step(step_);
+  const double remainder = duration - static_cast<double>(full_steps) * step_;
+  if (remainder > 1e-9 * step_) rk4_step(remainder);
+  time_ += duration;
+}
+
+Eigen::Vector3d Mtv3Plant::pose() const {
+  const double th = state_[kTheta];
+  const double d = params_.com_offset;
+  return {th, state_[kComX] - d * std::cos(th), state_[kComY] - d * std::sin(th)};
+}
+
+Eigen::Vector3d Mtv3Plant::pose_rate() const {
+  const double th = state_[kTheta];
+  const double w = state_[kYawRate];
+  const double d = params_.com_offset;
+  // Axle velocity = CoM velocity − ω × (R d e_x).
+  return {w, state_[kVelX] + w * d * std::sin(th), state_[kVelY] - w * d * std::cos(th)};
+}
+
+TrueSkidSlip Mtv3Plant::skid_slip() const {
+  const Eigen::Vector3d qd = pose_rate();
+  const double th = state_[kTheta];
+  const double c = std::cos(th);
+  const double s = std::sin(th);
+  const double r = params_.wheel_radius;
+  const double b = params_.track_width;
+  const Eigen::Vector2d wheels = wheel_speeds();
+  const auto to_local = [c, s](const Eigen::Vector2d& v) { return Eigen::Vector2d(c * v.x() + s * v.y(), -s * v.x() + c * v.y()); };
+
+  TrueSkidSlip out;
+  const double u1 = r * (command_[1] - command_[0]) / b;
+  const double u2 = r * (command_[1] + command_[0]) / 2.0;
+  out.omega_s = qd[0] - u1;
+  out.v_s = qd.tail<2>() - u2 * Eigen::Vector2d(c, s);
+  out.v_s_local = to_local(out.v_s);
+  const double u1w = r * (wheels[1] - wheels[0]) / b;
+  const double u2w = r * (wheels[1] + wheels[0]) / 2.0;
+  out.omega_s_wheels = qd[0] - u1w;
+  out.v_s_wheels = qd.tail<2>() - u2w * Eigen::Vector2d(c, s);
+  out.v_s_local_wheels = to_local(out.v_s_wheels);
+  out.delta_s = qd.tail<2>().norm() < kStillSpeed ? 0.0 : wrap_angle(std::atan2(qd[2], qd[1]) - th);
+  return out;
+}
+
+}  // namespace vfo

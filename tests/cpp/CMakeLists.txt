@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE VFO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(vfo_tests ${VFO_TEST_SOURCES})
+target_link_libraries(vfo_tests PRIVATE vfo::core GTest::gtest GTest::gtest_main)
+if(TARGET vfo::lcm_driver)
+  target_link_libraries(vfo_tests PRIVATE vfo::lcm_driver)
+endif()
+target_compile_options(vfo_tests PRIVATE -Wall -Wextra -Wpedantic)
+gtest_discover_tests(vfo_tests DISCOVERY_TIMEOUT 60)

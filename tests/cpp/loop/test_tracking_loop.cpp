@@ -1,0 +1,116 @@
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "vfo/loop/tracking_loop.hpp"
+#include "vfo/plant/kinematic_plant.hpp"
+
+namespace vfo {
+namespace {
+
+// Paper's circle at 64 Hz on the kinematic plant with a constant skid-slip, the paper's gains and
+// cautious coefficients; returns the RMS of ‖e*‖ over the last 10 of 30 s.
+double rms_error_on_kinematic_plant(bool compensation) {
+  auto circle = std::make_shared<CircleTrajectory>();
+  TrackingLoopParams params;
+  params.compensation = compensation;
+  TrackingLoop loop(circle, params);
+  KinematicPlant plant(KinematicPlantParams{}, Eigen::Vector3d(0.3, 0.05, -0.08));
+  const ReferenceSample start = circle->sample(0.0);
+  plant.reset(Eigen::Vector3d(start.theta, start.x, start.y));
+  const double T = 1.0 / 64.0;
+  double sum_sq = 0.0;
+  int count = 0;
+  for (int n = 0; n < 64 * 30; ++n) {
+    const Eigen::Vector3d q = plant.pose();
+    const TrackingStatus& s = loop.step(n * T, q[0], q[1], q[2]);
+    if (n >= 64 * 20) {
+      sum_sq += s.control.e.tail<2>().squaredNorm();
+      ++count;
+    }
+    plant.set_input(s.command.u_applied[0], s.command.u_applied[1]);
+    plant.advance(T);
+  }
+  return std::sqrt(sum_sq / count);
+}
+
+// Without compensation (23) settles at ‖e*‖ ≈ ‖v_s*‖/kp = 0.094 m. The cautious estimate
+// v̂_s* = δ v_s* removes the fraction δ = 0.4 of the disturbance, so ON/OFF ≈ 1 − δ = 0.6.
+TEST(TrackingLoop, CompensationLowersErrorOnKinematicPlant) {
+  const double on = rms_error_on_kinematic_plant(true);
+  const double off = rms_error_on_kinematic_plant(false);
+  EXPECT_NEAR(off, 0.094, 0.02);
+  EXPECT_NEAR(on / off, 0.6, 0.1) << "on " << on << " off " << off;
+}
+
+TEST(TrackingLoop, CompensationOffFeedsZeroSlipButKeepsEstimating) {
+  auto circle = std::make_shared<CircleTrajectory>();
+  TrackingLoopParams params;
+  params.compensation = false;
+  TrackingLoop loop(circle, params);
+  VfoController nominal;
+  for (int n = 0; n < 50; ++n) {
+    const double t = n / 64.0;
+    const ReferenceSample r = circle->sample(t);
+    const TrackingStatus& s = loop.step(t, wrap_angle(r.theta + 0.1), r.x + 0.1 * t, r.y);
+    const VfoOutput expected = nominal.compute(r, Eigen::Vector3d(r.theta + 0.1, r.x + 0.1 * t, r.y));
+    EXPECT_NEAR(s.control.u1, expected.u1, 1e-9);
+    EXPECT_NEAR(s.control.u2, expected.u2, 1e-12);
+    if (n > 5) {
+      EXPECT_NE(s.skid_slip.slip.v_s.norm(), 0.0);  // the estimator keeps running
+    }
+  }
+}
+
+TEST(TrackingLoop, BadFramesAreCountedAndNeverProduceNaN) {
+  TrackingLoop loop(std::make_shared<CircleTrajectory>());
+  const ReferenceSample r = CircleTrajectory().sample(0.0);
+  loop.step(0.0, r.theta, r.x, r.y);
+  const WheelCommand first = loop.status().command;
+  loop.step(1.0 / 64, std::nan(""), r.x, r.y);  // NaN pose: run on the prediction
+  EXPECT_EQ(loop.status().frame, FrameStatus::kPredictedOnly);
+  EXPECT_TRUE(std::isfinite(loop.status().command.omega_left));
+  const WheelCommand held = loop.status().command;
+  loop.step(1.0 / 64, r.theta, r.x, r.y);  // repeated timestamp: command held
+  EXPECT_EQ(loop.status().frame, FrameStatus::kRejectedTimestamp);
+  EXPECT_EQ(loop.status().command.omega_left, held.omega_left);
+  loop.step(std::nan(""), r.theta, r.x, r.y);
+  loop.step_missing(2.0 / 64);
+  loop.step(3.0 / 64, r.theta, r.x, r.y);
+  const FrameCounters& c = loop.counters();
+  EXPECT_EQ(c.received, 6u);
+  EXPECT_EQ(c.accepted, 2u);
+  EXPECT_EQ(c.predicted_only, 2u);
+  EXPECT_EQ(c.rejected_timestamp, 2u);
+  EXPECT_TRUE(std::isfinite(first.omega_right));
+}
+
+TEST(TrackingLoop, FirstFramesBeforeAnyValidPoseGiveZeroCommand) {
+  TrackingLoop loop(std::make_shared<CircleTrajectory>());
+  const TrackingStatus& s = loop.step(0.0, std::nan(""), 0.0, 0.0);
+  EXPECT_EQ(s.command.omega_left, 0.0);
+  EXPECT_EQ(s.command.omega_right, 0.0);
+}
+
+TEST(TrackingLoop, SameInputGivesBitIdenticalCommands) {
+  auto circle = std::make_shared<CircleTrajectory>();
+  TrackingLoop a(circle), b(circle);
+  for (int n = 0; n < 500; ++n) {
+    const double t = 100.0 + n / 64.0;  // absolute timestamps: reference time is t − t0
+    const double th = 0.01 * n, x = 0.3 * std::cos(0.05 * n), y = 0.3 * std::sin(0.05 * n);
+    const WheelCommand ca = a.step(t, th, x, y).command;
+    const WheelCommand cb = b.step(t, th, x, y).command;
+    ASSERT_EQ(ca.omega_left, cb.omega_left);
+    ASSERT_EQ(ca.omega_right, cb.omega_right);
+  }
+  EXPECT_NEAR(a.status().tau, 499.0 / 64.0, 1e-12);
+}
+
+TEST(TrackingLoop, NullTrajectoryThrows) {
+  EXPECT_THROW(TrackingLoop(nullptr), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vfo
