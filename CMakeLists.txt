@@ -12,6 +12,7 @@ endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus 3 REQUIRED)
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter)
 include(cmake/find_lcm_wheel.cmake)
 

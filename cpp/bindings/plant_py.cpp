@@ -1,7 +1,10 @@
 #include <pybind11/functional.h>
 
 #include "bindings.hpp"
+#include "vfo/plant/ground.hpp"
 #include "vfo/plant/kinematic_plant.hpp"
+#include "vfo/plant/mtv3_plant.hpp"
+#include "vfo/plant/vision_sensor.hpp"
 
 namespace py = pybind11;
 
@@ -32,6 +35,92 @@ void bind_plant(py::module_& m) {
       .def_property_readonly("input", &KinematicPlant::input)
       .def_property_readonly("skid_slip", &KinematicPlant::skid_slip)
       .def_property_readonly("pose_rate", &KinematicPlant::pose_rate);
+
+  StructBinder<GroundParams>(m, "GroundParams", "Wheel-ground friction (regularised Coulomb).")
+      .field("name", &GroundParams::name)
+      .field("mu", &GroundParams::mu)
+      .field("creep_longitudinal", &GroundParams::creep_longitudinal, "[m/s]")
+      .field("creep_lateral", &GroundParams::creep_lateral, "[m/s]")
+      .field("support_mu", &GroundParams::support_mu)
+      .field("support_creep", &GroundParams::support_creep, "[m/s]")
+      .done();
+  m.def("ground_preset", &ground_preset, py::arg("name"),
+        "Ground 'A', 'B', 'C' (paper's surfaces) or 'adhesive' (nominal model).");
+
+  StructBinder<Mtv3Params>(m, "Mtv3Params", "Simulated MTv3: body, wheels, motors, PI loops.")
+      .field("mass", &Mtv3Params::mass, "[kg]")
+      .field("yaw_inertia", &Mtv3Params::yaw_inertia, "[kg m^2]")
+      .field("com_offset", &Mtv3Params::com_offset, "[m]")
+      .field("support_x", &Mtv3Params::support_x, "[m]")
+      .field("gravity", &Mtv3Params::gravity, "[m/s^2]")
+      .field("wheel_radius", &Mtv3Params::wheel_radius, "[m]")
+      .field("track_width", &Mtv3Params::track_width, "[m]")
+      .field("wheel_inertia", &Mtv3Params::wheel_inertia, "[kg m^2]")
+      .field("wheel_damping", &Mtv3Params::wheel_damping, "[N m s/rad]")
+      .field("stall_torque", &Mtv3Params::stall_torque, "[N m]")
+      .field("free_speed", &Mtv3Params::free_speed, "[rad/s]")
+      .field("motor_time_constant", &Mtv3Params::motor_time_constant, "[s]")
+      .field("pi_kp", &Mtv3Params::pi_kp)
+      .field("pi_ki", &Mtv3Params::pi_ki)
+      .field("pi_antiwindup", &Mtv3Params::pi_antiwindup)
+      .field("dt", &Mtv3Params::dt, "[s]")
+      .done();
+
+  StructBinder<TrueSkidSlip>(m, "TrueSkidSlip", "The plant's true skid-slip of model (2).")
+      .field("omega_s", &TrueSkidSlip::omega_s)
+      .field("v_s", &TrueSkidSlip::v_s)
+      .field("v_s_local", &TrueSkidSlip::v_s_local)
+      .field("delta_s", &TrueSkidSlip::delta_s)
+      .field("omega_s_wheels", &TrueSkidSlip::omega_s_wheels)
+      .field("v_s_wheels", &TrueSkidSlip::v_s_wheels)
+      .field("v_s_local_wheels", &TrueSkidSlip::v_s_local_wheels)
+      .done();
+
+  py::class_<Mtv3Plant>(m, "Mtv3Plant", "Planar dynamics of the MTv3 on a slippery ground, RK4.")
+      .def(py::init<const Mtv3Params&, const GroundParams&>(), py::arg("params") = Mtv3Params{},
+           py::arg("ground") = ground_preset("A"))
+      .def("reset", &Mtv3Plant::reset, py::arg("q0"), py::arg("forward_speed") = 0.0,
+           py::arg("yaw_rate") = 0.0)
+      .def("set_wheel_command", &Mtv3Plant::set_wheel_command, py::arg("omega_left"),
+           py::arg("omega_right"))
+      .def("set_drive_enabled", &Mtv3Plant::set_drive_enabled, py::arg("enabled"))
+      .def("advance", &Mtv3Plant::advance, py::arg("duration"))
+      .def("set_ground", &Mtv3Plant::set_ground, py::arg("ground"))
+      .def_property_readonly("time", &Mtv3Plant::time)
+      .def_property_readonly("pose", &Mtv3Plant::pose)
+      .def_property_readonly("pose_rate", &Mtv3Plant::pose_rate)
+      .def_property_readonly("wheel_speeds", &Mtv3Plant::wheel_speeds)
+      .def_property_readonly("wheel_command", &Mtv3Plant::wheel_command)
+      .def_property_readonly("skid_slip", &Mtv3Plant::skid_slip)
+      .def_property_readonly("normal_loads", &Mtv3Plant::normal_loads)
+      .def_property_readonly("integration_step", &Mtv3Plant::integration_step)
+      .def_property_readonly("params", &Mtv3Plant::params)
+      .def_property_readonly("ground", &Mtv3Plant::ground);
+
+  StructBinder<VisionSensorParams>(m, "VisionSensorParams", "64 Hz camera: noise, latency, drops.")
+      .field("rate", &VisionSensorParams::rate, "[Hz]")
+      .field("sigma_position", &VisionSensorParams::sigma_position, "[m]")
+      .field("sigma_theta", &VisionSensorParams::sigma_theta, "[rad]")
+      .field("latency_frames", &VisionSensorParams::latency_frames)
+      .field("drop_probability", &VisionSensorParams::drop_probability)
+      .field("drop_burst_length", &VisionSensorParams::drop_burst_length)
+      .field("seed", &VisionSensorParams::seed)
+      .done();
+
+  StructBinder<VisionFrame>(m, "VisionFrame", "One camera frame (theta wrapped).")
+      .field("t", &VisionFrame::t)
+      .field("sequence", &VisionFrame::sequence)
+      .field("theta", &VisionFrame::theta)
+      .field("x", &VisionFrame::x)
+      .field("y", &VisionFrame::y)
+      .field("valid", &VisionFrame::valid)
+      .done();
+
+  py::class_<VisionSensor>(m, "VisionSensor", "Simulated vision system.")
+      .def(py::init<const VisionSensorParams&>(), py::arg("params") = VisionSensorParams{})
+      .def("capture", &VisionSensor::capture, py::arg("t_exposure"), py::arg("true_pose"))
+      .def("reset", &VisionSensor::reset, py::arg("seed"))
+      .def_property_readonly("period", &VisionSensor::period);
 }
 
 }  // namespace vfo::bindings

@@ -1,0 +1,76 @@
+#pragma once
+/// @file
+/// One whole simulated experiment of section 4: reference trajectory + MTv3 plant on a ground +
+/// 64 Hz vision sensor + tracking loop + the compensator schedule of Table 1, all in C++ and
+/// recorded at the vision rate. No Python runs per step.
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vfo/loop/tracking_loop.hpp"
+#include "vfo/plant/ground.hpp"
+#include "vfo/plant/mtv3_plant.hpp"
+#include "vfo/plant/vision_sensor.hpp"
+
+namespace vfo {
+
+/// Timing and compensator schedule. Times are measured from the end of the warm-up, so the
+/// recorded trace shares Table 1's time axis (warm-up samples have t < 0).
+struct ScheduleParams {
+  double warmup = 10.0;    ///< warm-up with the compensator in `warmup_compensation` state [s]
+  double duration = 80.0;  ///< recorded time after the warm-up [s]
+  bool warmup_compensation = false;  ///< the paper keeps the compensator OFF for the first 10 s
+  /// Intervals [start, end) with the compensator ON; outside them it is OFF. Table 1 by default.
+  std::vector<std::pair<double, double>> compensation_on{{20.0, 40.0}, {60.0, 80.0}};
+  /// Initial pose of the robot relative to the reference start [Δθ, Δx, Δy] [rad, m, m].
+  Eigen::Vector3d initial_offset = Eigen::Vector3d::Zero();
+};
+
+/// Everything an experiment needs besides the trajectory.
+struct ExperimentParams {
+  TrackingLoopParams loop{};
+  Mtv3Params robot{};
+  GroundParams ground = ground_preset("A");
+  VisionSensorParams sensor{};
+  ScheduleParams schedule{};
+};
+
+/// The recorded signals, one row per vision frame (vision rate). Matrices are row-major N×k.
+struct ExperimentTrace {
+  using Rows2 = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
+  using Rows3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  Eigen::VectorXd t;               ///< from the end of the warm-up [s]
+  Rows3 q;                         ///< true pose [θ continuous, x, y]
+  Rows3 q_ref;                     ///< reference pose
+  Rows3 e;                         ///< true posture error [e_θ wrapped, e_x, e_y]
+  Eigen::VectorXd e_norm;          ///< ‖e*‖ [m]
+  Eigen::VectorXd delta_s;         ///< true skid-slip angle δ_s [rad]
+  Eigen::VectorXd u1, u2;          ///< controller outputs (before rescaling) [rad/s, m/s]
+  Eigen::VectorXd omega_left, omega_right;  ///< rescaled wheel commands [rad/s]
+  Rows2 wheel_speeds;              ///< measured wheel speeds [ω_L, ω_R] [rad/s]
+  Eigen::VectorXd H_norm;          ///< ‖H*‖ [m/s]
+  Eigen::VectorXd theta_a, e_a;    ///< auxiliary orientation and error [rad]
+  Eigen::VectorXd omega_s_true, omega_s_est;  ///< [rad/s]
+  Rows2 v_s_true, v_s_est;                    ///< global frame [m/s]
+  Rows2 v_s_local_true, v_s_local_est;        ///< robot frame [longitudinal, lateral] [m/s]
+  Eigen::Matrix<bool, Eigen::Dynamic, 1> compensation;  ///< compensator state
+  Eigen::Matrix<bool, Eigen::Dynamic, 1> frame_valid;   ///< the camera delivered a valid frame
+  FrameCounters counters{};        ///< the loop's counts at the end
+};
+
+/// @throws std::invalid_argument naming the field if the schedule is invalid.
+void validate_schedule(const ScheduleParams& schedule);
+
+/// Compensator state at time t (from the end of the warm-up) under `schedule`.
+bool compensation_at(const ScheduleParams& schedule, double t) noexcept;
+
+/// Runs one experiment; `seed` seeds the vision sensor (overriding params.sensor.seed).
+/// @throws std::invalid_argument on an invalid parameter (named) or a null trajectory.
+ExperimentTrace run_experiment(std::shared_ptr<const Trajectory> trajectory,
+                               const ExperimentParams& params, std::uint64_t seed);
+
+}  // namespace vfo

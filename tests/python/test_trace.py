@@ -1,0 +1,257 @@
+"""Trace: construction checks, npz/csv round trips, interval and ON/OFF metrics."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from conftest import (
+    E_OFF,
+    E_ON,
+    E_THETA_OFF,
+    E_TRANSIENT,
+    LATERAL_AMP,
+    LATERAL_MEAN,
+    LONGITUDINAL,
+    make_synthetic_trace,
+)
+
+from vfo_py.trace import REQUIRED_SIGNALS, Interval, Trace
+
+
+def _signals(trace: Trace) -> dict[str, np.ndarray]:
+    return {k: np.array(trace[k]) for k in trace.keys()}
+
+
+# ------------------------------------------------------------------ construction
+
+
+def test_attribute_access_keys_and_len(synthetic_trace):
+    tr = synthetic_trace
+    assert len(tr) == 640 + 5120
+    assert set(REQUIRED_SIGNALS) <= set(tr.keys())
+    assert tr.e_norm is tr["e_norm"]
+    assert tr.q.shape == (len(tr), 3)
+    assert tr.compensation.dtype == bool
+    assert tr.meta["ground"] == "A"
+    with pytest.raises(AttributeError, match="no_such_signal"):
+        _ = tr.no_such_signal
+
+
+def test_arrays_are_read_only_copies(synthetic_trace):
+    sig = _signals(synthetic_trace)
+    tr = Trace(sig, {})
+    sig["e_norm"][:] = 99.0  # the caller's array, not the trace's
+    assert tr.e_norm.max() < 1.0
+    with pytest.raises(ValueError):
+        tr.e_norm[0] = 1.0
+
+
+@pytest.mark.parametrize("key", ["t", "e_norm", "q", "compensation", "v_s_local_true"])
+def test_missing_key_is_named(synthetic_trace, key):
+    sig = _signals(synthetic_trace)
+    del sig[key]
+    with pytest.raises(ValueError, match=key):
+        Trace(sig)
+
+
+def test_e_theta_defaults_to_first_error_component(synthetic_trace):
+    sig = _signals(synthetic_trace)
+    del sig["e_theta"]
+    tr = Trace(sig)
+    np.testing.assert_array_equal(tr.e_theta, sig["e"][:, 0])
+
+
+@pytest.mark.parametrize("key", ["u1", "q_ref", "frame_valid", "extra_signal"])
+def test_length_mismatch_is_named(synthetic_trace, key):
+    sig = _signals(synthetic_trace)
+    sig[key] = np.zeros((len(synthetic_trace) - 1,) + sig.get(key, np.zeros(1)).shape[1:])
+    with pytest.raises(ValueError, match=rf"'{key}'.*expected {len(synthetic_trace)}"):
+        Trace(sig)
+
+
+def test_wrong_row_shape_is_named(synthetic_trace):
+    sig = _signals(synthetic_trace)
+    sig["v_s_est"] = np.zeros((len(synthetic_trace), 3))
+    with pytest.raises(ValueError, match="'v_s_est'.*shape"):
+        Trace(sig)
+
+
+@pytest.mark.parametrize("bad", ["keys", "meta", "_private", "meta_json", "not-an-identifier"])
+def test_unusable_signal_names_rejected(synthetic_trace, bad):
+    sig = _signals(synthetic_trace)
+    sig[bad] = np.zeros(len(synthetic_trace))
+    with pytest.raises(ValueError, match=bad):
+        Trace(sig)
+
+
+def test_bad_time_axis_rejected(synthetic_trace):
+    sig = _signals(synthetic_trace)
+    sig["t"] = sig["t"][::-1].copy()
+    with pytest.raises(ValueError, match="'t'.*non-decreasing"):
+        Trace(sig)
+    sig["t"][5] = np.nan
+    with pytest.raises(ValueError, match="'t'"):
+        Trace(sig)
+
+
+def test_meta_must_be_json(synthetic_trace):
+    with pytest.raises(ValueError, match="meta"):
+        Trace(_signals(synthetic_trace), {"bad": object()})
+
+
+# ------------------------------------------------------------------ I/O
+
+
+def test_npz_round_trip(tmp_path, synthetic_trace):
+    path = synthetic_trace.to_npz(tmp_path / "trace.npz")
+    assert path == tmp_path / "trace.npz" and path.stat().st_size > 0
+    with np.load(path, allow_pickle=False) as z:  # plain arrays only, meta as a JSON string
+        assert json.loads(str(z["meta_json"]))["seed"] == 0
+    back = Trace.from_npz(path)
+    assert back.keys() == synthetic_trace.keys()
+    assert back.meta == synthetic_trace.meta
+    for k in synthetic_trace.keys():
+        assert back[k].dtype == synthetic_trace[k].dtype, k
+        np.testing.assert_array_equal(back[k], synthetic_trace[k], err_msg=k)
+
+
+def test_npz_without_suffix_is_written_where_asked(tmp_path, synthetic_trace):
+    path = synthetic_trace.to_npz(tmp_path / "trace_file")
+    assert path.exists() and not (tmp_path / "trace_file.npz").exists()
+    assert len(Trace.from_npz(path)) == len(synthetic_trace)
+
+
+def test_csv_round_trip(tmp_path, synthetic_trace):
+    tr = synthetic_trace
+    path = tr.to_csv(tmp_path / "trace.csv")
+    header = path.read_text().splitlines()[0].split(",")
+    # Independent count: one column per scalar component of every signal.
+    expected_cols = sum(int(np.prod(tr[k].shape[1:])) for k in tr.keys())
+    assert len(header) == expected_cols == len(set(header))
+    for col in ("t", "q_theta", "q_x", "q_y", "q_ref_y", "e_norm", "e_theta", "e_0_theta", "e_x",
+                "e_y", "v_s_est_x", "v_s_est_y", "v_s_local_true_y", "wheel_speeds_left",
+                "compensation"):
+        assert col in header, col
+    data = np.loadtxt(path, delimiter=",", skiprows=1)
+    assert data.shape == (len(tr), expected_cols)
+    col = {name: data[:, i] for i, name in enumerate(header)}
+    np.testing.assert_array_equal(col["t"], tr.t)
+    np.testing.assert_array_equal(col["q_x"], tr.q[:, 1])
+    np.testing.assert_array_equal(col["e_0_theta"], tr.e[:, 0])
+    np.testing.assert_array_equal(col["v_s_est_y"], tr.v_s_est[:, 1])
+    np.testing.assert_array_equal(col["u1"], tr.u1)  # %.17g: exact float round trip
+    np.testing.assert_array_equal(col["compensation"], tr.compensation.astype(float))
+    assert set(np.unique(col["compensation"])) == {0.0, 1.0}
+    raw_comp = [line.split(",")[header.index("compensation")] for line in path.read_text().splitlines()[1:4]]
+    assert raw_comp == ["0", "0", "0"]
+
+
+# ------------------------------------------------------------------ intervals and metrics
+
+
+def test_intervals_follow_table1(synthetic_trace):
+    assert synthetic_trace.intervals() == [
+        Interval(0.0, 20.0, False),
+        Interval(20.0, 40.0, True),
+        Interval(40.0, 60.0, False),
+        Interval(60.0, 80.0, True),
+    ]
+    with_warmup = synthetic_trace.intervals(include_warmup=True)
+    assert with_warmup[0] == (-10.0, 20.0, False)  # warm-up OFF merges with [0, 20) OFF
+    assert len(with_warmup) == 4
+
+
+def test_fixed_run_has_one_interval():
+    assert make_synthetic_trace(1, fixed=True).intervals() == [(0.0, 80.0, True)]
+    assert make_synthetic_trace(1, fixed=False).intervals() == [(0.0, 80.0, False)]
+
+
+def test_no_recorded_samples_gives_no_intervals(synthetic_trace):
+    sig = {k: np.array(v[:640]) for k, v in synthetic_trace.signals.items()}  # warm-up only
+    tr = Trace(sig)
+    assert tr.intervals() == [] and tr.interval_metrics() == []
+    o = tr.on_off_summary()
+    assert o["n_on"] == o["n_off"] == 0 and math.isnan(o["rms_on"]) and math.isnan(o["ratio"])
+
+
+def test_interval_metrics_exact(synthetic_trace):
+    rows = synthetic_trace.interval_metrics()
+    assert [r["compensation"] for r in rows] == [False, True, False, True]
+    for r in rows:
+        level = E_ON if r["compensation"] else E_OFF
+        assert r["n"] == 20 * 64
+        assert r["rms_e"] == pytest.approx(level, rel=1e-12)
+        assert r["max_e"] == level
+        assert r["mean_v_sx_local_true"] == pytest.approx(LONGITUDINAL, rel=1e-12)
+        # 20 s holds 4 whole periods of the 5 s sine: its mean is 0.
+        assert r["mean_v_sy_local_true"] == pytest.approx(LATERAL_MEAN, abs=1e-12)
+        # |A sin| over whole periods (sampled 256 per period): mean -> 2A/π.
+        amp = 0.2 if r["compensation"] else E_THETA_OFF
+        assert r["mean_abs_e_theta"] == pytest.approx(2 * amp / np.pi, rel=1e-3)
+        assert r["max_abs_e_theta"] == pytest.approx(amp, rel=1e-12)
+
+
+def test_on_off_summary_exact(synthetic_trace):
+    o = synthetic_trace.on_off_summary()
+    assert o["n_on"] == o["n_off"] == 40 * 64
+    assert o["rms_on"] == pytest.approx(E_ON, rel=1e-12)
+    assert o["rms_off"] == pytest.approx(E_OFF, rel=1e-12)
+    assert (o["max_on"], o["max_off"]) == (E_ON, E_OFF)
+    assert o["ratio"] == pytest.approx(2.5, rel=1e-12)  # 0.05 / 0.02
+    assert o["ratio_max"] == pytest.approx(2.5, rel=1e-12)
+
+
+def test_settle_removes_switch_transients():
+    tr = make_synthetic_trace(2, transient=True)
+    # Switches at 20 (OFF→ON), 40 (ON→OFF), 60 (OFF→ON); none at 0 (warm-up is OFF too).
+    raw = tr.on_off_summary()
+    # ON: 2 intervals × (128 transient + 1152 settled) frames; OFF: [0,20) clean + [40,60) with 128.
+    rms_on = math.sqrt((256 * E_TRANSIENT**2 + 2304 * E_ON**2) / 2560)
+    rms_off = math.sqrt((128 * E_TRANSIENT**2 + 2432 * E_OFF**2) / 2560)
+    assert raw["rms_on"] == pytest.approx(rms_on, rel=1e-12)
+    assert raw["rms_off"] == pytest.approx(rms_off, rel=1e-12)
+    assert raw["max_on"] == raw["max_off"] == E_TRANSIENT
+    settled = tr.on_off_summary(settle=2.0)
+    assert (settled["n_on"], settled["n_off"]) == (2304, 2432)
+    assert settled["rms_on"] == pytest.approx(E_ON, rel=1e-12)
+    assert settled["rms_off"] == pytest.approx(E_OFF, rel=1e-12)
+    assert settled["ratio"] == pytest.approx(2.5, rel=1e-12)
+    assert settled["settle"] == 2.0
+
+
+def test_switch_at_time_zero_counts_for_settle():
+    tr = make_synthetic_trace(3, fixed=True, transient=True)  # warm-up OFF, ON from t = 0
+    assert tr.on_off_summary()["max_on"] == E_TRANSIENT
+    assert tr.on_off_summary(settle=2.0)["max_on"] == E_ON
+    assert tr.on_off_summary(settle=2.0)["n_on"] == 5120 - 128
+    assert math.isnan(tr.on_off_summary()["rms_off"])
+
+
+@pytest.mark.parametrize("settle", [-1.0, math.inf, math.nan])
+def test_bad_settle_rejected(synthetic_trace, settle):
+    with pytest.raises(ValueError, match="settle"):
+        synthetic_trace.on_off_summary(settle=settle)
+
+
+def test_skid_summary(synthetic_trace):
+    k = synthetic_trace.skid_summary()
+    assert k["mean_abs_lateral"] == pytest.approx(LATERAL_MEAN, abs=1e-12)
+    assert k["max_abs_lateral"] == pytest.approx(LATERAL_MEAN + LATERAL_AMP, rel=1e-12)
+    assert k["mean_longitudinal"] == pytest.approx(LONGITUDINAL, rel=1e-12)
+    assert k["max_abs_e_theta"] == pytest.approx(E_THETA_OFF, rel=1e-12)
+    assert k["mean_abs_lateral_est"] == pytest.approx(LATERAL_MEAN, abs=1e-3)  # noisy estimate
+
+
+def test_summary_text(synthetic_trace):
+    text = synthetic_trace.summary()
+    lines = text.splitlines()
+    assert lines[0] == "ground A"
+    rows = [ln for ln in lines if ln.strip().startswith("[")]
+    assert len(rows) == 4
+    assert len({len(r) for r in rows}) == 1  # fixed width
+    assert "[20, 40)" in rows[1] and " ON " in rows[1] and "0.0200" in rows[1]
+    assert "[0, 20)" in rows[0] and "OFF" in rows[0] and "0.0500" in rows[0]
+    assert "OFF/ON RMS ratio 2.50" in text
