@@ -45,71 +45,51 @@ void bind_trajectory(py::module_& m) {
       .def("describe", &Trajectory::describe)
       .def("__repr__", [](const Trajectory& t) { return "<Trajectory " + t.describe() + ">"; });
 
-  py::class_<CircleParams>(m, "CircleParams", "Circle; defaults are the paper's.")
-      .def(py::init([](double radius, double speed, double center_x, double center_y,
-                       double start_phase, bool counterclockwise, bool backward) {
-             return CircleParams{radius, speed, center_x, center_y, start_phase, counterclockwise,
-                                 backward};
-           }),
-           py::kw_only(), py::arg("radius") = 0.3, py::arg("speed") = 0.93,
-           py::arg("center_x") = 0.0, py::arg("center_y") = 0.0, py::arg("start_phase") = 0.0,
-           py::arg("counterclockwise") = true, py::arg("backward") = false)
-      .def_readwrite("radius", &CircleParams::radius)
-      .def_readwrite("speed", &CircleParams::speed)
-      .def_readwrite("center_x", &CircleParams::center_x)
-      .def_readwrite("center_y", &CircleParams::center_y)
-      .def_readwrite("start_phase", &CircleParams::start_phase)
-      .def_readwrite("counterclockwise", &CircleParams::counterclockwise)
-      .def_readwrite("backward", &CircleParams::backward);
+  StructBinder<CircleParams>(m, "CircleParams", "Circle; defaults are the paper's.")
+      .field("radius", &CircleParams::radius, "[m]")
+      .field("speed", &CircleParams::speed, "|u2t| [m/s]")
+      .field("center_x", &CircleParams::center_x, "[m]")
+      .field("center_y", &CircleParams::center_y, "[m]")
+      .field("start_phase", &CircleParams::start_phase, "[rad]")
+      .field("counterclockwise", &CircleParams::counterclockwise)
+      .field("backward", &CircleParams::backward, "reverse gear (u2t < 0)")
+      .done();
   py::class_<CircleTrajectory, Trajectory, std::shared_ptr<CircleTrajectory>>(m, "CircleTrajectory")
       .def(py::init<const CircleParams&>(), py::arg("params") = CircleParams{})
       .def_property_readonly("params", &CircleTrajectory::params);
 
-  py::class_<LineParams>(m, "LineParams")
-      .def(py::init([](double start_x, double start_y, double heading, double speed,
-                       bool backward) {
-             return LineParams{start_x, start_y, heading, speed, backward};
-           }),
-           py::kw_only(), py::arg("start_x") = 0.0, py::arg("start_y") = 0.0,
-           py::arg("heading") = 0.0, py::arg("speed") = 0.5, py::arg("backward") = false)
-      .def_readwrite("start_x", &LineParams::start_x)
-      .def_readwrite("start_y", &LineParams::start_y)
-      .def_readwrite("heading", &LineParams::heading)
-      .def_readwrite("speed", &LineParams::speed)
-      .def_readwrite("backward", &LineParams::backward);
+  StructBinder<LineParams>(m, "LineParams", "Straight line.")
+      .field("start_x", &LineParams::start_x, "[m]")
+      .field("start_y", &LineParams::start_y, "[m]")
+      .field("heading", &LineParams::heading, "[rad]")
+      .field("speed", &LineParams::speed, "|u2t| [m/s]")
+      .field("backward", &LineParams::backward)
+      .done();
   py::class_<LineTrajectory, Trajectory, std::shared_ptr<LineTrajectory>>(m, "LineTrajectory")
       .def(py::init<const LineParams&>(), py::arg("params") = LineParams{})
       .def_property_readonly("params", &LineTrajectory::params);
 
-  py::class_<SinusoidParams>(m, "SinusoidParams")
-      .def(py::init([](double start_x, double start_y, double heading, double axis_speed,
-                       double amplitude, double angular_frequency, bool backward) {
-             return SinusoidParams{start_x, start_y, heading, axis_speed, amplitude,
-                                   angular_frequency, backward};
-           }),
-           py::kw_only(), py::arg("start_x") = 0.0, py::arg("start_y") = 0.0,
-           py::arg("heading") = 0.0, py::arg("axis_speed") = 0.4, py::arg("amplitude") = 0.3,
-           py::arg("angular_frequency") = 1.5, py::arg("backward") = false)
-      .def_readwrite("axis_speed", &SinusoidParams::axis_speed)
-      .def_readwrite("amplitude", &SinusoidParams::amplitude)
-      .def_readwrite("angular_frequency", &SinusoidParams::angular_frequency)
-      .def_readwrite("heading", &SinusoidParams::heading)
-      .def_readwrite("backward", &SinusoidParams::backward);
+  StructBinder<SinusoidParams>(m, "SinusoidParams", "Sinusoid about a straight axis.")
+      .field("start_x", &SinusoidParams::start_x, "[m]")
+      .field("start_y", &SinusoidParams::start_y, "[m]")
+      .field("heading", &SinusoidParams::heading, "[rad]")
+      .field("axis_speed", &SinusoidParams::axis_speed, "[m/s]")
+      .field("amplitude", &SinusoidParams::amplitude, "[m]")
+      .field("angular_frequency", &SinusoidParams::angular_frequency, "[rad/s]")
+      .field("backward", &SinusoidParams::backward)
+      .done();
   py::class_<SinusoidTrajectory, Trajectory, std::shared_ptr<SinusoidTrajectory>>(
       m, "SinusoidTrajectory")
       .def(py::init<const SinusoidParams&>(), py::arg("params") = SinusoidParams{})
       .def_property_readonly("params", &SinusoidTrajectory::params);
 
-  py::class_<LemniscateParams>(m, "LemniscateParams")
-      .def(py::init([](double center_x, double center_y, double size, double angular_frequency,
-                       bool backward) {
-             return LemniscateParams{center_x, center_y, size, angular_frequency, backward};
-           }),
-           py::kw_only(), py::arg("center_x") = 0.0, py::arg("center_y") = 0.0,
-           py::arg("size") = 0.6, py::arg("angular_frequency") = 0.8, py::arg("backward") = false)
-      .def_readwrite("size", &LemniscateParams::size)
-      .def_readwrite("angular_frequency", &LemniscateParams::angular_frequency)
-      .def_readwrite("backward", &LemniscateParams::backward);
+  StructBinder<LemniscateParams>(m, "LemniscateParams", "Figure eight (lemniscate of Gerono).")
+      .field("center_x", &LemniscateParams::center_x, "[m]")
+      .field("center_y", &LemniscateParams::center_y, "[m]")
+      .field("size", &LemniscateParams::size, "[m]")
+      .field("angular_frequency", &LemniscateParams::angular_frequency, "[rad/s]")
+      .field("backward", &LemniscateParams::backward)
+      .done();
   py::class_<LemniscateTrajectory, Trajectory, std::shared_ptr<LemniscateTrajectory>>(
       m, "LemniscateTrajectory")
       .def(py::init<const LemniscateParams&>(), py::arg("params") = LemniscateParams{})

@@ -1,0 +1,17 @@
+# The LCM programs of the paper's Fig. 3: vfo-station (PC station) and vfo-robot-sim (simulated
+# MTv3 and camera). `pip install .` puts them on PATH (scikit-build-core's scripts directory).
+find_package(CLI11 CONFIG REQUIRED)
+
+add_executable(vfo-station station_main.cpp)
+target_link_libraries(vfo-station PRIVATE vfo::lcm_driver CLI11::CLI11)
+target_compile_options(vfo-station PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(vfo-robot-sim robot_sim_main.cpp)
+target_link_libraries(vfo-robot-sim PRIVATE vfo::lcm_driver CLI11::CLI11)
+target_compile_options(vfo-robot-sim PRIVATE -Wall -Wextra -Wpedantic)
+
+if(SKBUILD)
+  install(TARGETS vfo-station vfo-robot-sim RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
+else()
+  install(TARGETS vfo-station vfo-robot-sim RUNTIME DESTINATION bin)
+endif()

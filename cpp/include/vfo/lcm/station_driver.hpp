@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// The LCM side of vfo-station: one lcm_t handle, the vision and station-command subscriptions,
+/// and a handle_timeout loop that runs the wall-clock vision watchdog and prints a status line.
+/// All decisions are StationCore's; this class only moves bytes and reads the monotonic clock
+/// (for the watchdog and the latency telemetry, never for control).
+
+#include <csignal>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vfo/config/experiment_config.hpp"
+#include "vfo/lcm/station_core.hpp"
+
+struct _lcm_t;
+struct _lcm_recv_buf_t;
+
+namespace vfo {
+
+struct StationDriverOptions {
+  LcmConfig lcm{};
+  double fault_rate = 20.0;       ///< rate of the zero command while in FAULT [Hz]
+  double print_period = 1.0;      ///< status line period on stderr; ≤ 0: none [s]
+  std::string latency_report;     ///< if not empty, JSON latency statistics written here on exit
+  std::size_t latency_capacity = 1u << 20;  ///< latencies kept for the report (preallocated)
+};
+
+/// Latency statistics over the recorded samples [s].
+struct LatencyStats {
+  std::size_t count = 0;
+  double median = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+};
+
+/// Median, 99th percentile (nearest rank) and maximum of `samples` (copied, then sorted).
+LatencyStats latency_stats(std::vector<double> samples);
+
+/// Monotonic clock [s] (CLOCK_MONOTONIC).
+double monotonic_seconds() noexcept;
+
+class StationDriver {
+ public:
+  /// @throws std::invalid_argument on a bad option, std::runtime_error if LCM cannot open the URL.
+  StationDriver(StationCore& core, const StationDriverOptions& options);
+  ~StationDriver();
+  StationDriver(const StationDriver&) = delete;
+  StationDriver& operator=(const StationDriver&) = delete;
+
+  /// Handles messages until `stop_flag` becomes non-zero (set by a signal handler), then
+  /// publishes a zero stop command and the final status. Returns the process exit code.
+  int run(const volatile std::sig_atomic_t& stop_flag);
+
+  /// Receive → command-published latencies recorded so far [s].
+  const std::vector<double>& latencies() const { return latencies_; }
+
+ private:
+  static void on_vision(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
+  static void on_station_command(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
+  void publish_command();
+  void publish_status();
+  void print_line(double now);
+  void write_latency_report() const;
+
+  StationCore& core_;
+  StationDriverOptions options_;
+  _lcm_t* lcm_ = nullptr;
+  std::vector<std::uint8_t> buffer_;  // encode buffer, sized once
+  std::vector<double> latencies_;     // reserved once
+  double last_print_ = 0.0;
+  std::int64_t last_print_frames_ = 0;
+};
+
+}  // namespace vfo

@@ -1,0 +1,176 @@
+#include "vfo/lcm/station_driver.hpp"
+
+#include <lcm/lcm.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <stdexcept>
+
+namespace vfo {
+
+namespace {
+
+constexpr int kBufferSize = 4096;  // larger than every vfo_lcm message
+
+const char* state_name(std::int8_t state) {
+  switch (state) {
+    case vfo_lcm::vfo_status_t::STATE_IDLE: return "IDLE";
+    case vfo_lcm::vfo_status_t::STATE_RUNNING: return "RUNNING";
+    case vfo_lcm::vfo_status_t::STATE_FAULT: return "FAULT";
+    default: return "?";
+  }
+}
+
+}  // namespace
+
+double monotonic_seconds() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+LatencyStats latency_stats(std::vector<double> samples) {
+  LatencyStats stats;
+  stats.count = samples.size();
+  if (samples.empty()) return stats;
+  std::sort(samples.begin(), samples.end());
+  auto rank = [&](double p) {
+    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(samples.size())));
+    return samples[std::min(samples.size() - 1, k == 0 ? 0 : k - 1)];
+  };
+  stats.median = rank(0.5);
+  stats.p99 = rank(0.99);
+  stats.max = samples.back();
+  return stats;
+}
+
+StationDriver::StationDriver(StationCore& core, const StationDriverOptions& options)
+    : core_(core), options_(options), buffer_(kBufferSize) {
+  if (!std::isfinite(options.fault_rate) || options.fault_rate <= 0.0) {
+    throw std::invalid_argument("fault_rate must be finite and > 0 [Hz], got " +
+                                std::to_string(options.fault_rate));
+  }
+  const LcmConfig& c = options.lcm;
+  for (const std::string* ch : {&c.vision_channel, &c.command_channel, &c.status_channel,
+                                &c.station_command_channel}) {
+    if (ch->empty()) throw std::invalid_argument("LCM channel names must not be empty");
+  }
+  lcm_ = lcm_create(c.url.c_str());
+  if (lcm_ == nullptr) throw std::runtime_error("LCM: cannot open URL '" + c.url + "'");
+  latencies_.reserve(options.latency_capacity);
+  lcm_subscribe(lcm_, c.vision_channel.c_str(), &StationDriver::on_vision, this);
+  lcm_subscribe(lcm_, c.station_command_channel.c_str(), &StationDriver::on_station_command, this);
+}
+
+StationDriver::~StationDriver() {
+  if (lcm_ != nullptr) lcm_destroy(lcm_);
+}
+
+void StationDriver::on_vision(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+  auto* self = static_cast<StationDriver*>(user);
+  const double received = monotonic_seconds();
+  const int size = rbuf->data_size > static_cast<std::uint32_t>(kBufferSize)
+                       ? -1
+                       : static_cast<int>(rbuf->data_size);
+  if (self->core_.handle_vision(rbuf->data, size, received)) {
+    self->publish_command();
+    const double latency = monotonic_seconds() - received;
+    self->core_.set_latency(latency);
+    if (self->latencies_.size() < self->latencies_.capacity()) self->latencies_.push_back(latency);
+  }
+  self->publish_status();
+}
+
+void StationDriver::on_station_command(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+  auto* self = static_cast<StationDriver*>(user);
+  const int size = rbuf->data_size > static_cast<std::uint32_t>(kBufferSize)
+                       ? -1
+                       : static_cast<int>(rbuf->data_size);
+  if (self->core_.handle_station_command(rbuf->data, size, monotonic_seconds())) {
+    self->publish_command();
+  }
+  self->publish_status();
+}
+
+void StationDriver::publish_command() {
+  const int n = core_.command().encode(buffer_.data(), 0, kBufferSize);
+  if (n > 0) lcm_publish(lcm_, options_.lcm.command_channel.c_str(), buffer_.data(), n);
+}
+
+void StationDriver::publish_status() {
+  const int n = core_.status().encode(buffer_.data(), 0, kBufferSize);
+  if (n > 0) lcm_publish(lcm_, options_.lcm.status_channel.c_str(), buffer_.data(), n);
+}
+
+void StationDriver::print_line(double now) {
+  const auto& s = core_.status();
+  const double dt = now - last_print_;
+  const double rate = dt > 0 ? static_cast<double>(s.frames_received - last_print_frames_) / dt : 0;
+  std::fprintf(stderr,
+               "[vfo-station] %-7s frames %lld (%.1f Hz) dropped %lld rejected %lld bad %lld | "
+               "latency %.3f ms | |e*| %.4f m | comp %s | cmds %lld\n",
+               state_name(s.state), static_cast<long long>(s.frames_received), rate,
+               static_cast<long long>(s.frames_dropped), static_cast<long long>(s.frames_rejected),
+               static_cast<long long>(s.decode_errors), 1e3 * s.last_latency, s.error_norm,
+               s.compensation ? "ON" : "OFF", static_cast<long long>(s.commands_sent));
+  last_print_ = now;
+  last_print_frames_ = s.frames_received;
+}
+
+int StationDriver::run(const volatile std::sig_atomic_t& stop_flag) {
+  // The watchdog is polled every few ms so that FAULT starts within ~timeout + 5 ms; the zero
+  // command is then published at once and at fault_rate.
+  const double poll = std::min(0.005, 0.25 * core_.params().watchdog_timeout);
+  const double fault_period = 1.0 / options_.fault_rate;
+  double next_fault_publish = 0.0;
+  bool in_fault = false;
+  last_print_ = monotonic_seconds();
+  core_.check_watchdog(last_print_);
+  int rc = 0;
+  while (stop_flag == 0) {
+    const int r = lcm_handle_timeout(lcm_, static_cast<int>(std::lround(poll * 1e3)));
+    if (r < 0 && errno != EINTR) {
+      std::fprintf(stderr, "[vfo-station] LCM receive error\n");
+      rc = 1;
+      break;
+    }
+    const double now = monotonic_seconds();
+    if (core_.check_watchdog(now)) {
+      if (!in_fault || now >= next_fault_publish) {
+        core_.watchdog_command(now);
+        publish_command();
+        publish_status();
+        next_fault_publish = (in_fault ? next_fault_publish : now) + fault_period;
+        if (next_fault_publish < now) next_fault_publish = now + fault_period;
+      }
+      in_fault = true;
+    } else {
+      in_fault = false;
+    }
+    if (options_.print_period > 0 && now - last_print_ >= options_.print_period) print_line(now);
+  }
+  core_.stop(monotonic_seconds());
+  publish_command();
+  publish_status();
+  if (!options_.latency_report.empty()) write_latency_report();
+  return rc;
+}
+
+void StationDriver::write_latency_report() const {
+  const LatencyStats s = latency_stats(latencies_);
+  std::FILE* f = std::fopen(options_.latency_report.c_str(), "w");
+  if (f == nullptr) {
+    std::fprintf(stderr, "[vfo-station] cannot write %s\n", options_.latency_report.c_str());
+    return;
+  }
+  std::fprintf(f,
+               "{\"what\": \"station receive -> command published\", \"count\": %zu, "
+               "\"median_s\": %.9g, \"p99_s\": %.9g, \"max_s\": %.9g}\n",
+               s.count, s.median, s.p99, s.max);
+  std::fclose(f);
+}
+
+}  // namespace vfo

@@ -1,0 +1,140 @@
+"""The ``vfo`` console program: a thin layer over :mod:`vfo_py.experiment`, :mod:`vfo_py.plots`,
+:mod:`vfo_py.report` and :mod:`vfo_py.replay`. No logic lives here."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import Sequence
+
+from vfo_py.progress import ProgressBar
+
+
+def _paper(args: argparse.Namespace) -> int:
+    from vfo_py import experiment, plots, report
+
+    grounds = list(experiment.PAPER_GROUNDS) if args.all_grounds else [args.ground]
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    bar = ProgressBar(total=len(grounds) * 3, label="simulating")
+    runs = experiment.paper_runs_all_grounds(grounds=grounds, config=args.config, seed=args.seed, progress=bar.update)
+    bar.close()
+    entries: dict[str, dict] = {}
+    bar = ProgressBar(total=len(grounds), label="plotting")
+    for ground, traces in runs.items():
+        ground_dir = out / ground if len(grounds) > 1 else out
+        ground_dir.mkdir(parents=True, exist_ok=True)
+        table1 = traces["table1"]
+        table1.to_npz(ground_dir / "trace.npz")
+        table1.to_csv(ground_dir / "trace.csv")
+        (ground_dir / "summary.txt").write_text(table1.summary() + "\n", encoding="utf-8")
+        figures = plots.write_figures(table1, ground_dir, ground=ground)
+        path_figure = plots.write_path_figure(
+            traces["fixed_on"], traces["fixed_off"], ground_dir / "fig_paths.png", ground=ground
+        )
+        entries[ground] = {
+            "trace": table1,
+            "trace_on": traces["fixed_on"],
+            "trace_off": traces["fixed_off"],
+            "figures": figures,
+            "path_figure": path_figure,
+        }
+        bar.update(len(entries), len(grounds), ground)
+    bar.close()
+    report_path = report.write_report(results_dir=out, grounds=entries)
+    for ground, entry in entries.items():
+        print(entry["trace"].summary())
+        print()
+    print(f"report: {report_path}  ({time.perf_counter() - started:.1f} s)")
+    return 0
+
+
+def _run(args: argparse.Namespace) -> int:
+    from vfo_py import experiment, plots
+
+    trace = experiment.run(config=Path(args.config), seed=args.seed)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    trace.to_npz(out / "trace.npz")
+    trace.to_csv(out / "trace.csv")
+    (out / "summary.txt").write_text(trace.summary() + "\n", encoding="utf-8")
+    if not args.no_plots:
+        plots.write_figures(trace, out, ground=str(trace.meta.get("ground", "")))
+    print(trace.summary())
+    print(f"written to {out}")
+    return 0
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from vfo_py import plots
+    from vfo_py.trace import Trace
+
+    trace = Trace.from_npz(args.trace)
+    out = Path(args.out) if args.out else Path(args.trace).parent
+    written = plots.write_figures(trace, out, ground=str(trace.meta.get("ground", "")))
+    for path in written.values():
+        print(path)
+    return 0
+
+
+def _replay(args: argparse.Namespace) -> int:
+    from vfo_py import replay
+
+    return replay.main(args.replay_args)
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from vfo_py import sweep
+
+    return sweep.main(args.sweep_args)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="vfo", description="VFO tracking with skid-slip compensation (Michałek et al., AMCS 2009)")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    paper = sub.add_parser("paper", help="reproduce the paper's section 4 on grounds A, B, C")
+    which = paper.add_mutually_exclusive_group()
+    which.add_argument("--ground", default="A", help="ground preset (A, B, C, adhesive)")
+    which.add_argument("--all-grounds", action="store_true", help="run A, B and C and write one report")
+    paper.add_argument("--config", default=None, help="TOML file (default: the paper's values)")
+    paper.add_argument("--seed", type=int, default=None, help="vision noise seed")
+    paper.add_argument("--out", default="results", help="output directory")
+    paper.set_defaults(func=_paper)
+
+    run = sub.add_parser("run", help="run one experiment described by a TOML file")
+    run.add_argument("config")
+    run.add_argument("--seed", type=int, default=None)
+    run.add_argument("--out", default="results/run")
+    run.add_argument("--no-plots", action="store_true")
+    run.set_defaults(func=_run)
+
+    plot = sub.add_parser("plot", help="draw the figures of a saved trace.npz")
+    plot.add_argument("trace")
+    plot.add_argument("--out", default=None)
+    plot.set_defaults(func=_plot)
+
+    replay = sub.add_parser("replay", help="re-run the tracking loop on an LCM log", add_help=False)
+    replay.add_argument("replay_args", nargs=argparse.REMAINDER)
+    replay.set_defaults(func=_replay)
+
+    sweep = sub.add_parser("sweep", help="many experiments (seeds x grounds x grid) in parallel", add_help=False)
+    sweep.add_argument("sweep_args", nargs=argparse.REMAINDER)
+    sweep.set_defaults(func=_sweep)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except ValueError as err:
+        print(f"vfo: error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

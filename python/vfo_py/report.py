@@ -1,0 +1,225 @@
+"""Markdown report of a reproduction of Michałek et al., AMCS 2009, Sec. 4.3.
+
+Data-driven: takes traces that were already run and figures that were already written, computes
+the metrics with :class:`~vfo_py.trace.Trace` and writes ``report.md``. Nothing is simulated here.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import Any, Mapping
+
+from vfo_py.plots import FIGURE_NAMES, paper_figure_number
+from vfo_py.trace import Trace
+
+__all__ = ["write_report", "GROUND_KEYS", "SETTLE"]
+
+#: Keys allowed in each ``grounds[name]`` entry; only ``trace`` is required.
+GROUND_KEYS = ("trace", "trace_on", "trace_off", "figures", "path_figure")
+#: Settling time left out after each switch for the second ON/OFF comparison [s].
+SETTLE = 2.0
+# Metadata keys looked up for the TOML config text, in order.
+_CONFIG_KEYS = ("config", "config_text", "config_toml")
+
+_CAPTIONS = {
+    "error_norms": "norms of position tracking error ‖e*‖, ‖e*‖²",
+    "orientation_error": "orientation tracking error e_θ and skid-slip angle δ_s",
+    "local_skid": "skid-slip velocity estimates in the local frame v̂_sx^l, v̂_sy^l (true values dashed)",
+    "angular_slip": "angular slip estimate ω̂_s (true value dashed)",
+    "controls": "control signals u1, u2",
+}
+
+
+def _f(x: float, fmt: str = ".4f") -> str:
+    return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, fmt)
+
+
+def _rel(path: Path | str, base: Path) -> str:
+    return Path(os.path.relpath(Path(path).resolve(), base.resolve())).as_posix()
+
+
+def _config_text(trace: Trace) -> str | None:
+    meta = trace.meta
+    for key in _CONFIG_KEYS:
+        if isinstance(meta.get(key), str) and meta[key].strip():
+            return meta[key]
+    return None
+
+
+def _check_grounds(grounds: Mapping[str, Mapping[str, Any]]) -> None:
+    if not grounds:
+        raise ValueError("grounds is empty; expected at least one ground")
+    for name, entry in grounds.items():
+        unknown = sorted(set(entry) - set(GROUND_KEYS))
+        if unknown:
+            raise ValueError(f"grounds[{name!r}] has unknown key(s) {unknown}; allowed: {list(GROUND_KEYS)}")
+        if "trace" not in entry:
+            raise ValueError(f"grounds[{name!r}] is missing 'trace'")
+        for key in ("trace", "trace_on", "trace_off"):
+            if key in entry and not isinstance(entry[key], Trace):
+                raise ValueError(f"grounds[{name!r}][{key!r}] is {type(entry[key]).__name__}, expected Trace")
+        if ("trace_on" in entry) != ("trace_off" in entry):
+            raise ValueError(f"grounds[{name!r}] needs both 'trace_on' and 'trace_off' or neither")
+        paths = dict(entry.get("figures", {}))
+        if "path_figure" in entry:
+            paths["path_figure"] = entry["path_figure"]
+        for fig, p in paths.items():
+            if not Path(p).is_file():
+                raise FileNotFoundError(f"grounds[{name!r}] figure {fig!r}: {p} does not exist")
+
+
+def _interval_table(trace: Trace) -> list[str]:
+    lines = [
+        "| interval [s] | compensator | RMS ‖e*‖ [m] | max ‖e*‖ [m] | mean \\|e_θ\\| [rad] | mean v_sy^l [m/s] |",
+        "|---|---|---:|---:|---:|---:|",
+    ]
+    for r in trace.interval_metrics():
+        lines.append(
+            f"| [{r['start']:g}, {r['end']:g}) | {'ON' if r['compensation'] else 'OFF'} | "
+            f"{_f(r['rms_e'])} | {_f(r['max_e'])} | {_f(r['mean_abs_e_theta'])} | "
+            f"{_f(r['mean_v_sy_local_true'])} |"
+        )
+    return lines
+
+
+def _ground_section(name: str, entry: Mapping[str, Any], base: Path) -> list[str]:
+    tr: Trace = entry["trace"]
+    meta = tr.meta
+    out = [f"## Ground {name}", ""]
+    facts = [f"{k}: {meta[k]}" for k in ("ground", "seed", "trajectory", "version") if k in meta]
+    if facts:
+        out += ["Run: " + "; ".join(f"`{f}`" for f in facts) + ".", ""]
+
+    out += ["### Table 1 run: compensator toggled every 20 s", ""]
+    out += _interval_table(tr) + [""]
+    o, s = tr.on_off_summary(), tr.on_off_summary(settle=SETTLE)
+    out += [
+        f"- All OFF frames: RMS ‖e*‖ = {_f(o['rms_off'])} m, max = {_f(o['max_off'])} m; "
+        f"all ON frames: RMS = {_f(o['rms_on'])} m, max = {_f(o['max_on'])} m.",
+        f"- **OFF/ON RMS ratio = {_f(o['ratio'], '.2f')}** (max ratio {_f(o['ratio_max'], '.2f')}); "
+        f"leaving out the first {SETTLE:g} s after each switch: RMS OFF {_f(s['rms_off'])} m, "
+        f"ON {_f(s['rms_on'])} m, ratio {_f(s['ratio'], '.2f')}.",
+    ]
+    k = tr.skid_summary()
+    out += [
+        f"- Skid (true, t ≥ 0): lateral \\|v_sy^l\\| mean {_f(k['mean_abs_lateral'])} m/s, peak "
+        f"{_f(k['max_abs_lateral'])} m/s; longitudinal v_sx^l mean {_f(k['mean_longitudinal'])} m/s; "
+        f"estimated lateral mean {_f(k['mean_abs_lateral_est'])} m/s, peak {_f(k['max_abs_lateral_est'])} m/s "
+        "(paper, from the estimates: about 0.1 m/s mean, almost 0.2 m/s peak).",
+        f"- max \\|e_θ\\| = {_f(k['max_abs_e_theta'])} rad, max \\|δ_s\\| = {_f(k['max_abs_delta_s'])} rad "
+        "(paper: bounded, up to about 1 rad).",
+        "",
+    ]
+
+    figures = entry.get("figures", {})
+    ordered = [n for n in FIGURE_NAMES if n in figures] + [n for n in figures if n not in FIGURE_NAMES]
+    for fig in ordered:
+        cap = _CAPTIONS.get(fig, fig.replace("_", " "))
+        num = paper_figure_number(fig, name) if fig in FIGURE_NAMES else None
+        ref = f" (cf. paper Fig. {num})" if num is not None else ""
+        out += [f"![Ground {name}: {cap}{ref}]({_rel(figures[fig], base)})", ""]
+
+    if "trace_on" in entry:
+        on, off = entry["trace_on"].on_off_summary(), entry["trace_off"].on_off_summary()
+        num = paper_figure_number("paths", name)
+        out += [f"### Fixed-state runs: compensator ON vs OFF for the whole run"
+                + (f" (cf. paper Fig. {num})" if num is not None else ""), ""]
+        out += [
+            "| run | RMS ‖e*‖ [m] | max ‖e*‖ [m] | frames |",
+            "|---|---:|---:|---:|",
+            f"| fixed ON | {_f(on['rms_on'])} | {_f(on['max_on'])} | {on['n_on']} |",
+            f"| fixed OFF | {_f(off['rms_off'])} | {_f(off['max_off'])} | {off['n_off']} |",
+            "",
+            f"OFF/ON RMS ratio of the fixed runs = {_f(_ratio(off['rms_off'], on['rms_on']), '.2f')}.",
+            "",
+        ]
+        if "path_figure" in entry:
+            out += [f"![Ground {name}: reference and robot paths, compensator ON (left) and OFF (right)]"
+                    f"({_rel(entry['path_figure'], base)})", ""]
+    return out
+
+
+def _ratio(a: float, b: float) -> float:
+    return math.nan if math.isnan(a) or math.isnan(b) or b == 0.0 else a / b
+
+
+def write_report(*, results_dir: str | os.PathLike, grounds: Mapping[str, Mapping[str, Any]],
+                 title: str = "VFO tracking with skid-slip compensation — reproduction of "
+                              "Michałek et al. (AMCS 2009), Sec. 4.3") -> Path:
+    """Writes ``results_dir/report.md`` and returns its path.
+
+    Args:
+        results_dir: folder of the report; figure links are written relative to it.
+        grounds: ground name → ``{"trace": Trace}`` (the Table 1 run, required) and optionally
+            ``"trace_on"``/``"trace_off"`` (fixed-state runs, both or neither), ``"figures"``
+            (name → PNG path, names as in :data:`~vfo_py.plots.FIGURE_NAMES`) and
+            ``"path_figure"`` (PNG path). Sections follow the dict's order.
+
+    The "Parameters used" section shows the TOML text from each trace's ``meta["config"]``
+    (or ``config_text`` / ``config_toml``); identical texts are shown once.
+
+    Raises:
+        ValueError: empty ``grounds``, an unknown or missing key, a non-Trace value.
+        FileNotFoundError: a figure path that does not exist.
+    """
+    _check_grounds(grounds)
+    base = Path(results_dir)
+    base.mkdir(parents=True, exist_ok=True)
+
+    any_fixed = any("trace_on" in e for e in grounds.values())
+    lines = [f"# {title}", ""]
+    lines += [
+        "What was run, following the paper's protocol: the robot tracks the reference trajectory "
+        "on each ground; during a 10 s warm-up the skid-slip compensator is OFF so that the "
+        "tracking errors settle and persistent skidding develops; then 80 s are recorded with the "
+        "compensator toggled every 20 s according to Table 1 ([0, 20) OFF, [20, 40) ON, "
+        "[40, 60) OFF, [60, 80) ON). Time t is measured from the end of the warm-up and all "
+        "metrics use t ≥ 0 only. "
+        + ("For the long-term paths (Figs. 19–21) two further runs per ground keep the compensator "
+           "fixed ON or fixed OFF for the whole 80 s. " if any_fixed else "")
+        + "Shaded bands in the time plots mark the compensator-ON intervals.",
+        "",
+    ]
+
+    for name, entry in grounds.items():
+        lines += _ground_section(name, entry, base)
+
+    lines += [
+        "## All grounds",
+        "",
+        "Table 1 runs; RMS and max of ‖e*‖ over all OFF and all ON frames (t ≥ 0); lateral skid "
+        "= true \\|v_sy^l\\|.",
+        "",
+        "| ground | RMS OFF [m] | RMS ON [m] | OFF/ON | max OFF [m] | max ON [m] | mean lateral skid [m/s] | peak lateral skid [m/s] |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for name, entry in grounds.items():
+        tr: Trace = entry["trace"]
+        o, k = tr.on_off_summary(), tr.skid_summary()
+        lines.append(
+            f"| {name} | {_f(o['rms_off'])} | {_f(o['rms_on'])} | {_f(o['ratio'], '.2f')} | "
+            f"{_f(o['max_off'])} | {_f(o['max_on'])} | {_f(k['mean_abs_lateral'])} | "
+            f"{_f(k['max_abs_lateral'])} |"
+        )
+    lines.append("")
+
+    lines += ["## Parameters used", ""]
+    configs: dict[str, list[str]] = {}
+    for name, entry in grounds.items():
+        for key in ("trace", "trace_on", "trace_off"):
+            if key in entry:
+                text = _config_text(entry[key])
+                if text is not None:
+                    configs.setdefault(text, []).append(f"{name}/{key}")
+    if not configs:
+        lines += ["(no configuration text recorded in the traces' metadata)", ""]
+    for text, users in configs.items():
+        if len(configs) > 1:
+            lines += [f"Used by: {', '.join(users)}", ""]
+        lines += ["```toml", text.rstrip("\n"), "```", ""]
+
+    path = base / "report.md"
+    path.write_text("\n".join(lines), encoding="utf-8")
+    return path

@@ -1,0 +1,248 @@
+// StationCore: message conversion, rejection counters, the frame-time watchdog and recovery,
+// station commands, and an LCM memq:// round trip. No network.
+
+#include <gtest/gtest.h>
+
+#include <lcm/lcm.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "vfo/lcm/station_core.hpp"
+#include "vfo/lcm/station_driver.hpp"
+
+namespace vfo {
+namespace {
+
+using vfo_lcm::mtv3_wheel_cmd_t;
+using vfo_lcm::station_command_t;
+using vfo_lcm::vfo_status_t;
+using vfo_lcm::vision_pose_t;
+
+constexpr std::int64_t kBase = 1700000000000000;  // [us] an epoch-like first exposure
+constexpr std::int64_t kPeriodUs = 15625;         // 64 Hz
+
+std::shared_ptr<const Trajectory> circle() { return std::make_shared<CircleTrajectory>(); }
+
+/// Frame k of the robot sitting on the circle's start point (θ = π/2 at (0.3, 0)).
+vision_pose_t frame(std::int64_t k, bool valid = true) {
+  vision_pose_t f{};
+  f.utime = kBase + k * kPeriodUs;
+  f.sequence = k;
+  f.theta = M_PI / 2;
+  f.x = 0.3;
+  f.y = 0.0;
+  f.valid = valid ? 1 : 0;
+  f.quality = 1.0f;
+  return f;
+}
+
+std::vector<std::uint8_t> encode(const vision_pose_t& f) {
+  std::vector<std::uint8_t> b(f.getEncodedSize());
+  f.encode(b.data(), 0, static_cast<int>(b.size()));
+  return b;
+}
+
+TEST(StationCore, FrameGivesTheTrackingLoopCommand) {
+  StationCore core(circle(), TrackingLoopParams{});
+  TrackingLoop reference(circle(), TrackingLoopParams{});
+  for (int k = 0; k < 50; ++k) {
+    const auto bytes = encode(frame(k));
+    ASSERT_TRUE(core.handle_vision(bytes.data(), static_cast<int>(bytes.size()), 0.0));
+    // The station's time is the frame time since the first frame; t0 = 0.
+    const auto& s = reference.step(k * 0.015625, M_PI / 2, 0.3, 0.0);
+    EXPECT_EQ(core.command().omega_left, s.command.omega_left) << k;
+    EXPECT_EQ(core.command().omega_right, s.command.omega_right) << k;
+    EXPECT_EQ(core.command().frame_sequence, k);
+    EXPECT_EQ(core.command().sequence, k);
+    EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_TRACKING);
+    EXPECT_EQ(core.command().utime, kBase + k * kPeriodUs);
+  }
+  EXPECT_EQ(core.status().frames_accepted, 50);
+  EXPECT_EQ(core.status().commands_sent, 50);
+  EXPECT_EQ(core.state(), StationState::kRunning);
+  EXPECT_DOUBLE_EQ(core.status().t, 49 * 0.015625);
+}
+
+TEST(StationCore, RejectsNonFiniteStaleAndUndecodableFrames) {
+  StationCore core(circle(), TrackingLoopParams{});
+  auto good = encode(frame(0));
+  ASSERT_TRUE(core.handle_vision(good.data(), static_cast<int>(good.size()), 0.0));
+  const auto before = core.command();
+
+  vision_pose_t nan = frame(1);
+  nan.x = std::numeric_limits<double>::quiet_NaN();
+  vision_pose_t inf = frame(2);
+  inf.theta = std::numeric_limits<double>::infinity();
+  vision_pose_t old = frame(0);  // utime not increasing
+  for (const auto& f : {nan, inf, old}) {
+    const auto b = encode(f);
+    EXPECT_FALSE(core.handle_vision(b.data(), static_cast<int>(b.size()), 0.0));
+  }
+  // A foreign type (wrong fingerprint), a truncated message, garbage and nothing.
+  vfo_lcm::station_command_t foreign{};
+  std::vector<std::uint8_t> fb(foreign.getEncodedSize());
+  foreign.encode(fb.data(), 0, static_cast<int>(fb.size()));
+  EXPECT_FALSE(core.handle_vision(fb.data(), static_cast<int>(fb.size()), 0.0));
+  EXPECT_FALSE(core.handle_vision(good.data(), static_cast<int>(good.size()) - 1, 0.0));
+  const std::uint8_t junk[3] = {1, 2, 3};
+  EXPECT_FALSE(core.handle_vision(junk, 3, 0.0));
+  EXPECT_FALSE(core.handle_vision(nullptr, 0, 0.0));
+
+  EXPECT_EQ(core.status().frames_received, 8);
+  EXPECT_EQ(core.status().frames_rejected, 3);
+  EXPECT_EQ(core.status().decode_errors, 4);
+  EXPECT_EQ(core.status().commands_sent, 1);
+  EXPECT_EQ(core.command().sequence, before.sequence);
+  EXPECT_EQ(core.loop().counters().received, 1u);  // nothing bad reached the loop
+}
+
+TEST(StationCore, FrameTimeWatchdogStopsOnLateDropsAndReinitialisesOnReturn) {
+  StationParams params;
+  params.watchdog_timeout = 0.1;
+  StationCore core(circle(), TrackingLoopParams{}, params);
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(core.handle_frame(frame(k), 0.0));
+  // Dropped frames within the timeout: the loop predicts (tracking command).
+  ASSERT_TRUE(core.handle_frame(frame(20, false), 0.0));
+  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_TRACKING);
+  // Frame 26 is 7 periods = 109 ms after the last valid one (19): zero command, FAULT.
+  ASSERT_TRUE(core.handle_frame(frame(26, false), 0.0));
+  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_WATCHDOG);
+  EXPECT_EQ(core.command().omega_left, 0.0);
+  EXPECT_EQ(core.command().omega_right, 0.0);
+  EXPECT_EQ(core.state(), StationState::kFault);
+  EXPECT_EQ(core.status().watchdog_trips, 1);
+  EXPECT_EQ(core.status().sequence_gaps, 5);
+  // A valid frame returns: the loop restarts its filter (FrameStatus kInitialised) and tracks.
+  ASSERT_TRUE(core.handle_frame(frame(27), 0.0));
+  EXPECT_EQ(core.state(), StationState::kRunning);
+  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_TRACKING);
+  EXPECT_EQ(core.loop().status().frame, FrameStatus::kInitialised);
+  EXPECT_EQ(core.status().recoveries, 1);
+  // The reference clock kept running: τ = 27 periods.
+  EXPECT_DOUBLE_EQ(core.status().tau, 27 * 0.015625);
+}
+
+TEST(StationCore, WallClockWatchdogTripsAfterTheTimeoutAndClearsOnAFrame) {
+  StationCore core(circle(), TrackingLoopParams{});
+  EXPECT_FALSE(core.check_watchdog(10.0));  // starts the clock
+  EXPECT_FALSE(core.check_watchdog(10.09));
+  EXPECT_TRUE(core.check_watchdog(10.11));
+  EXPECT_EQ(core.state(), StationState::kFault);
+  const auto& zero = core.watchdog_command(10.11);
+  EXPECT_EQ(zero.source, mtv3_wheel_cmd_t::SOURCE_WATCHDOG);
+  EXPECT_EQ(zero.omega_left, 0.0);
+  EXPECT_EQ(zero.frame_sequence, -1);
+  ASSERT_TRUE(core.handle_frame(frame(0), 10.2));
+  EXPECT_EQ(core.state(), StationState::kRunning);
+  EXPECT_FALSE(core.check_watchdog(10.25));
+  EXPECT_EQ(core.status().watchdog_trips, 1);
+}
+
+TEST(StationCore, StationCommandsStartStopAndSwitchTheCompensator) {
+  StationParams params;
+  params.autostart = false;
+  TrackingLoopParams loop;
+  loop.compensation = false;
+  StationCore core(circle(), loop, params);
+  ASSERT_TRUE(core.handle_frame(frame(0), 0.0));
+  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_IDLE);
+  EXPECT_EQ(core.state(), StationState::kIdle);
+
+  station_command_t cmd{};
+  cmd.command = station_command_t::START;
+  EXPECT_FALSE(core.handle_command(cmd, 0.0));
+  cmd.command = station_command_t::COMPENSATION_ON;
+  EXPECT_FALSE(core.handle_command(cmd, 0.0));
+  EXPECT_TRUE(core.loop().compensation());
+  ASSERT_TRUE(core.handle_frame(frame(1), 0.0));
+  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_TRACKING);
+  EXPECT_DOUBLE_EQ(core.status().tau, 0.0);  // the reference starts at the first frame after START
+  EXPECT_EQ(core.status().compensation, 1);
+
+  cmd.command = station_command_t::STOP;
+  std::vector<std::uint8_t> b(cmd.getEncodedSize());
+  cmd.encode(b.data(), 0, static_cast<int>(b.size()));
+  EXPECT_TRUE(core.handle_station_command(b.data(), static_cast<int>(b.size()), 0.0));
+  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_STOP);
+  EXPECT_EQ(core.command().omega_right, 0.0);
+  ASSERT_TRUE(core.handle_frame(frame(2), 0.0));
+  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_IDLE);
+
+  cmd.command = 99;
+  EXPECT_FALSE(core.handle_command(cmd, 0.0));
+  EXPECT_EQ(core.status().decode_errors, 1);
+}
+
+TEST(StationCore, BadParametersThrow) {
+  StationParams p;
+  p.watchdog_timeout = 0.0;
+  EXPECT_THROW(StationCore(circle(), TrackingLoopParams{}, p), std::invalid_argument);
+  p.watchdog_timeout = std::nan("");
+  EXPECT_THROW(StationCore(circle(), TrackingLoopParams{}, p), std::invalid_argument);
+  EXPECT_THROW(StationCore(nullptr, TrackingLoopParams{}), std::invalid_argument);
+}
+
+TEST(StationCore, ConfigHashIsFnv1a) {
+  // FNV-1a 64 of "a" is 0xaf63dc4c8601ec8c (reference value of the FNV specification).
+  EXPECT_EQ(static_cast<std::uint64_t>(fnv1a64("a", 1)), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(static_cast<std::uint64_t>(fnv1a64("", 0)), 14695981039346656037ull);
+}
+
+TEST(LatencyStats, NearestRankPercentiles) {
+  std::vector<double> v;
+  for (int i = 100; i >= 1; --i) v.push_back(i);
+  const LatencyStats s = latency_stats(v);
+  EXPECT_EQ(s.count, 100u);
+  EXPECT_EQ(s.median, 50.0);
+  EXPECT_EQ(s.p99, 99.0);
+  EXPECT_EQ(s.max, 100.0);
+}
+
+struct MemqCapture {
+  std::vector<mtv3_wheel_cmd_t> commands;
+  static void on(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+    mtv3_wheel_cmd_t c;
+    ASSERT_EQ(c.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)),
+              static_cast<int>(rbuf->data_size));
+    static_cast<MemqCapture*>(user)->commands.push_back(c);
+  }
+};
+
+TEST(StationCoreMemq, VisionMessageThroughLcmGivesTheSameCommand) {
+  lcm_t* lcm = lcm_create("memq://");
+  ASSERT_NE(lcm, nullptr);
+  StationCore core(circle(), TrackingLoopParams{});
+  MemqCapture capture;
+  struct Ctx {
+    StationCore* core;
+    lcm_t* lcm;
+  } ctx{&core, lcm};
+  lcm_subscribe(lcm, "VISION_POSE", [](const lcm_recv_buf_t* rbuf, const char*, void* user) {
+    auto* c = static_cast<Ctx*>(user);
+    if (c->core->handle_vision(rbuf->data, static_cast<int>(rbuf->data_size), 0.0)) {
+      std::uint8_t buf[256];
+      const int n = c->core->command().encode(buf, 0, sizeof buf);
+      lcm_publish(c->lcm, "MTV3_WHEEL_CMD", buf, n);
+    }
+  }, &ctx);
+  lcm_subscribe(lcm, "MTV3_WHEEL_CMD", &MemqCapture::on, &capture);
+  vision_pose_t f = frame(0);
+  f.x = 0.28;  // off the reference: a non-zero command
+  const auto b = encode(f);
+  lcm_publish(lcm, "VISION_POSE", b.data(), static_cast<unsigned>(b.size()));
+  ASSERT_EQ(lcm_handle(lcm), 0);  // the frame
+  ASSERT_EQ(lcm_handle(lcm), 0);  // the command
+  ASSERT_EQ(capture.commands.size(), 1u);
+  TrackingLoop reference(circle(), TrackingLoopParams{});
+  const auto& s = reference.step(0.0, f.theta, f.x, f.y);
+  EXPECT_EQ(capture.commands[0].omega_left, s.command.omega_left);
+  EXPECT_EQ(capture.commands[0].omega_right, s.command.omega_right);
+  EXPECT_NE(s.command.omega_left, 0.0);
+  lcm_destroy(lcm);
+}
+
+}  // namespace
+}  // namespace vfo

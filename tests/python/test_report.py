@@ -1,0 +1,117 @@
+"""Report: tables carry the right numbers and every image link points at an existing file."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from conftest import make_synthetic_trace
+
+from vfo_py.plots import write_figures, write_path_figure
+from vfo_py.report import write_report
+
+
+def _grounds(results_dir, names=("A", "B")):
+    grounds = {}
+    for i, g in enumerate(names):
+        fig_dir = results_dir / "figures" / g
+        trace = make_synthetic_trace(10 * i, ground=g)
+        on, off = make_synthetic_trace(10 * i + 1, fixed=True, ground=g), make_synthetic_trace(10 * i + 2, fixed=False, ground=g)
+        grounds[g] = {
+            "trace": trace,
+            "trace_on": on,
+            "trace_off": off,
+            "figures": write_figures(trace, fig_dir, ground=g),
+            "path_figure": write_path_figure(on, off, fig_dir / "fig_paths.png", ground=g),
+        }
+    return grounds
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    results = tmp_path_factory.mktemp("results")
+    path = write_report(results_dir=results, grounds=_grounds(results))
+    return results, path, path.read_text(encoding="utf-8")
+
+
+def test_written_where_asked(report):
+    results, path, text = report
+    assert path == results / "report.md"
+    assert text.startswith("# ")
+    assert "10 s warm-up" in text and "Table 1" in text and "80 s" in text
+
+
+def test_image_links_exist_and_are_relative(report):
+    results, _, text = report
+    links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
+    assert len(links) == 2 * (5 + 1)  # five time plots and one path figure per ground
+    for link in links:
+        assert not link.startswith("/"), link
+        assert (results / link).is_file(), link
+    assert "figures/A/fig_error_norms.png" in links and "figures/B/fig_paths.png" in links
+    assert "(cf. paper Fig. 4)" in text and "(cf. paper Fig. 9)" in text and "(cf. paper Fig. 20)" in text
+
+
+def test_interval_rows(report):
+    text = report[2]
+    # Synthetic levels: ‖e*‖ = 0.05 m OFF, 0.02 m ON; mean lateral skid 0.1 m/s in every interval.
+    assert text.count("| [0, 20) | OFF | 0.0500 | 0.0500 |") == 2
+    assert text.count("| [20, 40) | ON | 0.0200 | 0.0200 |") == 2
+    assert text.count("| [40, 60) | OFF | 0.0500 | 0.0500 |") == 2
+    assert text.count("| [60, 80) | ON | 0.0200 | 0.0200 | 0.1273 | 0.1000 |") == 2  # 2·0.2/π
+
+
+def test_ratio_and_skid_lines(report):
+    text = report[2]
+    assert text.count("**OFF/ON RMS ratio = 2.50**") == 2
+    assert "lateral \\|v_sy^l\\| mean 0.1000 m/s, peak 0.1500 m/s" in text
+    assert "longitudinal v_sx^l mean 0.0100 m/s" in text
+    assert "max \\|e_θ\\| = 0.4000 rad" in text
+    assert "| fixed ON | 0.0200 | 0.0200 | 5120 |" in text
+    assert "| fixed OFF | 0.0500 | 0.0500 | 5120 |" in text
+    assert "OFF/ON RMS ratio of the fixed runs = 2.50." in text
+
+
+def test_combined_table(report):
+    text = report[2]
+    combined = text.split("## All grounds", 1)[1]
+    assert "| ground | RMS OFF [m] | RMS ON [m] | OFF/ON | max OFF [m] | max ON [m] | mean lateral skid [m/s] | peak lateral skid [m/s] |" in combined
+    for g in ("A", "B"):
+        assert f"| {g} | 0.0500 | 0.0200 | 2.50 | 0.0500 | 0.0200 | 0.1000 | 0.1500 |" in combined
+
+
+def test_parameters_section(report):
+    text = report[2]
+    params = text.split("## Parameters used", 1)[1]
+    assert params.count("```toml") == 2  # ground A and B configs differ; each shown once
+    assert 'name = "A"' in params and "k1 = 2.0" in params
+    assert "Used by: A/trace, A/trace_on, A/trace_off" in params
+
+
+def test_minimal_ground_entry(tmp_path):
+    path = write_report(results_dir=tmp_path / "r", grounds={"C": {"trace": make_synthetic_trace(5, ground="C")}})
+    text = path.read_text(encoding="utf-8")
+    assert "## Ground C" in text and "![" not in text and "Fixed-state runs" not in text
+    assert "| C | 0.0500 | 0.0200 | 2.50 |" in text
+
+
+@pytest.mark.parametrize(("entry", "match"), [
+    ({}, "missing 'trace'"),
+    ({"trace": None}, "expected Trace"),
+    ({"trace": make_synthetic_trace(0), "trace_on": make_synthetic_trace(1, fixed=True)}, "both"),
+    ({"trace": make_synthetic_trace(0), "figurs": {}}, "figurs"),
+])
+def test_bad_grounds_rejected(tmp_path, entry, match):
+    with pytest.raises(ValueError, match=match):
+        write_report(results_dir=tmp_path, grounds={"A": entry})
+
+
+def test_missing_figure_file_rejected(tmp_path):
+    entry = {"trace": make_synthetic_trace(0), "figures": {"error_norms": tmp_path / "nope.png"}}
+    with pytest.raises(FileNotFoundError, match="nope.png"):
+        write_report(results_dir=tmp_path, grounds={"A": entry})
+
+
+def test_empty_grounds_rejected(tmp_path):
+    with pytest.raises(ValueError, match="empty"):
+        write_report(results_dir=tmp_path, grounds={})
