@@ -51,7 +51,7 @@ struct Robot {
 void on_command(const lcm_recv_buf_t* rbuf, const char*, void* user) {
   auto* robot = static_cast<Robot*>(user);
   const double now = vfo::monotonic_seconds();
-  vfo_lcm::mtv3_wheel_cmd_t cmd;
+  vfo_lcm::mtv3_wheel_cmd_t cmd{};
   const int size = static_cast<int>(rbuf->data_size);
   if (rbuf->data_size > static_cast<std::uint32_t>(kBufferSize) ||
       cmd.decode(rbuf->data, 0, size) != size || !std::isfinite(cmd.omega_left) ||

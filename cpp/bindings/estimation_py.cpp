@@ -64,6 +64,8 @@ void bind_estimation(py::module_& m) {
   StructBinder<SkidSlipEstimate>(m, "SkidSlipEstimate", "Estimate (29)-(33) and its local frame.")
       .field("slip", &SkidSlipEstimate::slip)
       .field("v_s_local", &SkidSlipEstimate::v_s_local)
+      .field("raw", &SkidSlipEstimate::raw)
+      .field("v_s_local_raw", &SkidSlipEstimate::v_s_local_raw)
       .field("du2_filtered", &SkidSlipEstimate::du2_filtered)
       .done();
 

@@ -43,6 +43,9 @@ void bind_plant(py::module_& m) {
       .field("creep_lateral", &GroundParams::creep_lateral, "[m/s]")
       .field("support_mu", &GroundParams::support_mu)
       .field("support_creep", &GroundParams::support_creep, "[m/s]")
+      .field("mu_variation", &GroundParams::mu_variation, "[-] relative RMS of the friction field")
+      .field("patch_size", &GroundParams::patch_size, "[m] friction patch size")
+      .field("field_seed", &GroundParams::field_seed, "seed of the friction field")
       .done();
   m.def("ground_preset", &ground_preset, py::arg("name"),
         "Ground 'A', 'B', 'C' (paper's surfaces) or 'adhesive' (nominal model).");

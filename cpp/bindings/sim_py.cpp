@@ -31,6 +31,9 @@ py::dict trace_to_dict(const ExperimentTrace& tr) {
   d["v_s_est"] = tr.v_s_est;
   d["v_s_local_true"] = tr.v_s_local_true;
   d["v_s_local_est"] = tr.v_s_local_est;
+  d["omega_s_est_raw"] = tr.omega_s_est_raw;
+  d["v_s_est_raw"] = tr.v_s_est_raw;
+  d["v_s_local_est_raw"] = tr.v_s_local_est_raw;
   d["compensation"] = tr.compensation;
   d["frame_valid"] = tr.frame_valid;
   return d;

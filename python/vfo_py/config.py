@@ -119,7 +119,7 @@ def _fill_ground(config: Any, table: Mapping[str, Any]) -> None:
         raise _bad("ground.preset", str(err)) from err
     overrides = {k: v for k, v in table.items() if k != "preset"}
     _fill(ground, overrides, "ground")
-    if overrides:
+    if repr(ground) != repr(_core.ground_preset(preset)):
         ground.name = f"{preset}+overrides"
     config.experiment.ground = ground
 

@@ -162,16 +162,24 @@ def plot_orientation_error(trace: Trace, *, ground: str, show_warmup: bool = Fal
 
 def plot_local_skid(trace: Trace, *, ground: str, show_warmup: bool = False) -> Figure:
     """Local-frame driving skid-slip: estimates v̂_sx^l, v̂_sy^l (solid) and the true values
-    (thin dashed) [m/s] against t (paper Figs. 6, 11, 16)."""
+    (thin dashed) [m/s] against t (paper Figs. 6, 11, 16). The estimate drawn is the one before
+    the cautious coefficients (δ = 1) when the trace has it, since only that one is comparable
+    with the truth; the scaled one fed to the controller is drawn thin."""
     fig, axes = _new_figure(2, 1)
-    est, true = trace.v_s_local_est, trace.v_s_local_true
+    true = trace.v_s_local_true
     thin = {"color": "k", "linewidth": 0.8, "linestyle": "--"}
-    _time_axes(axes, trace, show_warmup, [
-        [(est[:, 0], {"color": "C0", "label": r"$\hat v^l_{sx}$ (estimate)"}),
-         (true[:, 0], {**thin, "label": r"$v^l_{sx}$ (true)"})],
-        [(est[:, 1], {"color": "C3", "label": r"$\hat v^l_{sy}$ (estimate)"}),
-         (true[:, 1], {**thin, "label": r"$v^l_{sy}$ (true)"})],
-    ])
+    fed = {"linewidth": 0.6, "alpha": 0.7}
+    rows: list[list] = [[], []]
+    for i, (name, color) in enumerate(((r"sx", "C0"), (r"sy", "C3"))):
+        if "v_s_local_est_raw" in trace:
+            rows[i].append((trace.v_s_local_est_raw[:, i],
+                            {"color": color, "label": rf"$\hat v^l_{{{name}}}$ (estimate, $\delta=1$)"}))
+            rows[i].append((trace.v_s_local_est[:, i],
+                            {**fed, "color": "C2", "label": rf"$\delta\,\hat v^l_{{{name}}}$ (fed to controller)"}))
+        else:
+            rows[i].append((trace.v_s_local_est[:, i], {"color": color, "label": rf"$\hat v^l_{{{name}}}$ (estimate)"}))
+        rows[i].append((true[:, i], {**thin, "label": rf"$v^l_{{{name}}}$ (true)"}))
+    _time_axes(axes, trace, show_warmup, rows)
     axes[0].set_ylabel("longitudinal\n" + r"$v^l_{sx}$ [m/s]")
     axes[1].set_ylabel("lateral\n" + r"$v^l_{sy}$ [m/s]")
     fig.suptitle(_title("local_skid", ground, "skid-slip velocity in the local frame"))
@@ -181,11 +189,15 @@ def plot_local_skid(trace: Trace, *, ground: str, show_warmup: bool = False) -> 
 def plot_angular_slip(trace: Trace, *, ground: str, show_warmup: bool = False) -> Figure:
     """Angular slip: estimate ω̂_s (solid) and true ω_s (thin dashed) [rad/s] (Figs. 7, 12, 17)."""
     fig, axes = _new_figure(1, 1)
-    _time_axes(axes, trace, show_warmup, [[
-        (trace.omega_s_est, {"color": "C0", "label": r"$\hat\omega_s$ (estimate)"}),
-        (trace.omega_s_true, {"color": "k", "linewidth": 0.8, "linestyle": "--",
-                              "label": r"$\omega_s$ (true)"}),
-    ]])
+    row = []
+    if "omega_s_est_raw" in trace:
+        row.append((trace.omega_s_est_raw, {"color": "C0", "label": r"$\hat\omega_s$ (estimate, $\delta_\omega=1$)"}))
+        row.append((trace.omega_s_est, {"color": "C2", "linewidth": 0.6, "alpha": 0.7,
+                                        "label": r"$\delta_\omega\hat\omega_s$ (fed to controller)"}))
+    else:
+        row.append((trace.omega_s_est, {"color": "C0", "label": r"$\hat\omega_s$ (estimate)"}))
+    row.append((trace.omega_s_true, {"color": "k", "linewidth": 0.8, "linestyle": "--", "label": r"$\omega_s$ (true)"}))
+    _time_axes(axes, trace, show_warmup, [row])
     axes[0].set_ylabel(r"$\omega_s$ [rad/s]")
     fig.suptitle(_title("angular_slip", ground, "angular slip"))
     return fig

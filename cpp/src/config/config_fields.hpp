@@ -66,6 +66,9 @@ template <typename V> void visit(V& v, GroundParams& p) {
   v("creep_lateral", p.creep_lateral);
   v("support_mu", p.support_mu);
   v("support_creep", p.support_creep);
+  v("mu_variation", p.mu_variation);
+  v("patch_size", p.patch_size);
+  v("field_seed", p.field_seed);
 }
 
 template <typename V> void visit(V& v, VisionSensorParams& p) {

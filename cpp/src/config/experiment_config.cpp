@@ -144,6 +144,21 @@ void read_trajectory(Section& root, TrajectoryConfig& out) {
   section.finish();
 }
 
+// The values of a struct's configurable fields, in key order (for comparisons).
+struct ValueCollector {
+  std::vector<double> values;
+  template <typename T>
+  void operator()(const char*, const T& field) {
+    values.push_back(static_cast<double>(field));
+  }
+};
+
+std::vector<double> field_values(GroundParams params) {
+  ValueCollector collector;
+  config_fields::visit(collector, params);
+  return collector.values;
+}
+
 void read_ground(Section& root, GroundParams& out) {
   Section section(root.table("ground"), "ground");
   std::string preset = out.name;
@@ -154,10 +169,8 @@ void read_ground(Section& root, GroundParams& out) {
     bad_key("ground.preset", e.what());
   }
   config_fields::visit(section, out);
-  if (section.has("mu") || section.has("creep_longitudinal") || section.has("creep_lateral") ||
-      section.has("support_mu") || section.has("support_creep")) {
-    out.name = preset + "+overrides";
-  }
+  // Named after the preset unless a field really differs from it.
+  if (field_values(out) != field_values(ground_preset(preset))) out.name = preset + "+overrides";
   section.finish();
 }
 

@@ -45,15 +45,20 @@ SkidSlipEstimate SkidSlipEstimator::estimate(const PoseFilter& filter) const noe
   const double u1 = u1_prev_;
   const double u2 = u2_prev_;
   const double du2 = du2_filtered_;
-  out.slip.omega_s = params_.delta_omega * (z_v[0] - u1);                      // (29)
-  out.slip.v_s << params_.delta_x * (z_v[1] - u2 * cv),                        // (30)
-      params_.delta_y * (z_v[2] - u2 * sv);                                    // (31)
-  out.slip.dv_s << params_.delta_x * (z_a[1] + u2 * z_v[0] * sa - du2 * ca),   // (32)
-      params_.delta_y * (z_a[2] - u2 * z_v[0] * ca - du2 * sa);                // (33)
+  out.raw.omega_s = z_v[0] - u1;                                   // (29), δω = 1
+  out.raw.v_s << z_v[1] - u2 * cv, z_v[2] - u2 * sv;                // (30)–(31), δ = 1
+  out.raw.dv_s << z_a[1] + u2 * z_v[0] * sa - du2 * ca,             // (32)–(33), δ = 1
+      z_a[2] - u2 * z_v[0] * ca - du2 * sa;
+  out.slip.omega_s = params_.delta_omega * out.raw.omega_s;
+  out.slip.v_s = Eigen::Vector2d(params_.delta_x, params_.delta_y).cwiseProduct(out.raw.v_s);
+  out.slip.dv_s = Eigen::Vector2d(params_.delta_x, params_.delta_y).cwiseProduct(out.raw.dv_s);
   const double c = std::cos(z_q[0]);
   const double s = std::sin(z_q[0]);
-  out.v_s_local << c * out.slip.v_s[0] + s * out.slip.v_s[1],
-      -s * out.slip.v_s[0] + c * out.slip.v_s[1];
+  const auto to_local = [c, s](const Eigen::Vector2d& v) {
+    return Eigen::Vector2d(c * v[0] + s * v[1], -s * v[0] + c * v[1]);
+  };
+  out.v_s_local = to_local(out.slip.v_s);
+  out.v_s_local_raw = to_local(out.raw.v_s);
   return out;
 }
 

@@ -53,7 +53,7 @@ StationCore::StationCore(std::shared_ptr<const Trajectory> trajectory,
 }
 
 bool StationCore::handle_vision(const void* data, int size, double now) noexcept {
-  vfo_lcm::vision_pose_t frame;
+  vfo_lcm::vision_pose_t frame{};
   if (data == nullptr || size <= 0 || frame.decode(data, 0, size) != size) {
     ++status_.frames_received;
     ++status_.decode_errors;
@@ -138,7 +138,7 @@ bool StationCore::handle_frame(const vfo_lcm::vision_pose_t& frame, double now) 
 }
 
 bool StationCore::handle_station_command(const void* data, int size, double now) noexcept {
-  vfo_lcm::station_command_t command;
+  vfo_lcm::station_command_t command{};
   if (data == nullptr || size <= 0 || command.decode(data, 0, size) != size) {
     ++status_.decode_errors;
     return false;

@@ -55,6 +55,7 @@ void validate(const GroundParams& g) {
   require_positive("GroundParams.creep_lateral", g.creep_lateral);
   require_non_negative("GroundParams.support_mu", g.support_mu);
   require_positive("GroundParams.support_creep", g.support_creep);
+  // mu_variation and patch_size are checked by the FrictionField constructor.
 }
 
 // Creep law of ground.hpp: F = −μN tanh(|s̃|) s̃/|s̃| with s̃ = (s_x/c_x, s_y/c_y).
@@ -87,6 +88,7 @@ Mtv3Plant::Mtv3Plant(const Mtv3Params& params, const GroundParams& ground) : par
 
 void Mtv3Plant::set_ground(const GroundParams& ground) {
   validate(ground);
+  field_ = FrictionField(ground.mu_variation, ground.patch_size, ground.field_seed);
   ground_ = ground;
   // Upper bound on the fastest eigenvalue: the trace of (contact stiffness × mobility of each
   // contact direction) plus the drive-loop rates, with the creep slope μN/v_creep at zero slip.
@@ -94,9 +96,12 @@ void Mtv3Plant::set_ground(const GroundParams& ground) {
   const double d = p.com_offset;
   const double half_b = p.track_width / 2.0;
   const double lever_s = p.support_x - d;
-  const double k_long = ground_.mu * normal_[0] / ground_.creep_longitudinal;
-  const double k_lat = ground_.mu * normal_[0] / ground_.creep_lateral;
-  const double k_support = ground_.support_mu * normal_[2] / ground_.support_creep;
+  // On a non-uniform ground the stiffness scales with the local μ; 1 + 3a covers the field's
+  // 3σ highs (rarer, higher peaks stay within the 2–4× margin of the estimate).
+  const double grip = 1.0 + 3.0 * ground_.mu_variation;
+  const double k_long = grip * ground_.mu * normal_[0] / ground_.creep_longitudinal;
+  const double k_lat = grip * ground_.mu * normal_[0] / ground_.creep_lateral;
+  const double k_support = grip * ground_.support_mu * normal_[2] / ground_.support_creep;
   const double mob_long = 1.0 / p.mass + (half_b * half_b + d * d) / p.yaw_inertia +
                           p.wheel_radius * p.wheel_radius / p.wheel_inertia;
   const double mob_lat = 1.0 / p.mass + d * d / p.yaw_inertia;
@@ -149,11 +154,18 @@ Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
   const Eigen::Vector2d arm_s(p.support_x - p.com_offset, 0.0);
   const Eigen::Vector2d rim_l(r * x[kWheelL], 0.0);
   const Eigen::Vector2d rim_r(r * x[kWheelR], 0.0);
-  const Eigen::Vector2d f_l = creep_force(point_velocity(vel_body, w, arm_l) - rim_l, ground_.mu * normal_[0],
+  // Local friction at each contact's global position (CoM + R(θ) arm).
+  const auto local = [&](const Eigen::Vector2d& arm) {
+    return field_.factor(x[kComX] + c * arm.x() - s * arm.y(), x[kComY] + s * arm.x() + c * arm.y());
+  };
+  const Eigen::Vector2d f_l = creep_force(point_velocity(vel_body, w, arm_l) - rim_l,
+                                          local(arm_l) * ground_.mu * normal_[0],
                                           ground_.creep_longitudinal, ground_.creep_lateral);
-  const Eigen::Vector2d f_r = creep_force(point_velocity(vel_body, w, arm_r) - rim_r, ground_.mu * normal_[1],
+  const Eigen::Vector2d f_r = creep_force(point_velocity(vel_body, w, arm_r) - rim_r,
+                                          local(arm_r) * ground_.mu * normal_[1],
                                           ground_.creep_longitudinal, ground_.creep_lateral);
-  const Eigen::Vector2d f_s = creep_force(point_velocity(vel_body, w, arm_s), ground_.support_mu * normal_[2],
+  const Eigen::Vector2d f_s = creep_force(point_velocity(vel_body, w, arm_s),
+                                          local(arm_s) * ground_.support_mu * normal_[2],
                                           ground_.support_creep, ground_.support_creep);
   const Eigen::Vector2d f_body = f_l + f_r + f_s;
 

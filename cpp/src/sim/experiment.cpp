@@ -34,11 +34,12 @@ void resize(ExperimentTrace& tr, Eigen::Index n) {
   tr.e.resize(n, 3);
   for (Eigen::VectorXd* v : {&tr.e_norm, &tr.delta_s, &tr.u1, &tr.u2, &tr.omega_left,
                              &tr.omega_right, &tr.H_norm, &tr.theta_a, &tr.e_a, &tr.omega_s_true,
-                             &tr.omega_s_est}) {
+                             &tr.omega_s_est, &tr.omega_s_est_raw}) {
     v->resize(n);
   }
   for (ExperimentTrace::Rows2* m : {&tr.wheel_speeds, &tr.v_s_true, &tr.v_s_est,
-                                    &tr.v_s_local_true, &tr.v_s_local_est}) {
+                                    &tr.v_s_local_true, &tr.v_s_local_est, &tr.v_s_est_raw,
+                                    &tr.v_s_local_est_raw}) {
     m->resize(n, 2);
   }
   tr.compensation.resize(n);
@@ -107,6 +108,9 @@ ExperimentTrace run_experiment(std::shared_ptr<const Trajectory> trajectory,
     tr.omega_s_est[k] = s.skid_slip.slip.omega_s;
     tr.v_s_est.row(k) = s.skid_slip.slip.v_s.transpose();
     tr.v_s_local_est.row(k) = s.skid_slip.v_s_local.transpose();
+    tr.omega_s_est_raw[k] = s.skid_slip.raw.omega_s;
+    tr.v_s_est_raw.row(k) = s.skid_slip.raw.v_s.transpose();
+    tr.v_s_local_est_raw.row(k) = s.skid_slip.v_s_local_raw.transpose();
     tr.omega_s_true[k] = truth.omega_s;
     tr.v_s_true.row(k) = truth.v_s.transpose();
     tr.v_s_local_true.row(k) = truth.v_s_local.transpose();

@@ -57,7 +57,7 @@ TEST(StationCore, FrameGivesTheTrackingLoopCommand) {
     EXPECT_EQ(core.command().omega_right, s.command.omega_right) << k;
     EXPECT_EQ(core.command().frame_sequence, k);
     EXPECT_EQ(core.command().sequence, k);
-    EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_TRACKING);
+    EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
     EXPECT_EQ(core.command().utime, kBase + k * kPeriodUs);
   }
   EXPECT_EQ(core.status().frames_accepted, 50);
@@ -106,10 +106,10 @@ TEST(StationCore, FrameTimeWatchdogStopsOnLateDropsAndReinitialisesOnReturn) {
   for (int k = 0; k < 20; ++k) ASSERT_TRUE(core.handle_frame(frame(k), 0.0));
   // Dropped frames within the timeout: the loop predicts (tracking command).
   ASSERT_TRUE(core.handle_frame(frame(20, false), 0.0));
-  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_TRACKING);
+  EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
   // Frame 26 is 7 periods = 109 ms after the last valid one (19): zero command, FAULT.
   ASSERT_TRUE(core.handle_frame(frame(26, false), 0.0));
-  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_WATCHDOG);
+  EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_WATCHDOG);
   EXPECT_EQ(core.command().omega_left, 0.0);
   EXPECT_EQ(core.command().omega_right, 0.0);
   EXPECT_EQ(core.state(), StationState::kFault);
@@ -118,7 +118,7 @@ TEST(StationCore, FrameTimeWatchdogStopsOnLateDropsAndReinitialisesOnReturn) {
   // A valid frame returns: the loop restarts its filter (FrameStatus kInitialised) and tracks.
   ASSERT_TRUE(core.handle_frame(frame(27), 0.0));
   EXPECT_EQ(core.state(), StationState::kRunning);
-  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_TRACKING);
+  EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
   EXPECT_EQ(core.loop().status().frame, FrameStatus::kInitialised);
   EXPECT_EQ(core.status().recoveries, 1);
   // The reference clock kept running: τ = 27 periods.
@@ -132,7 +132,7 @@ TEST(StationCore, WallClockWatchdogTripsAfterTheTimeoutAndClearsOnAFrame) {
   EXPECT_TRUE(core.check_watchdog(10.11));
   EXPECT_EQ(core.state(), StationState::kFault);
   const auto& zero = core.watchdog_command(10.11);
-  EXPECT_EQ(zero.source, mtv3_wheel_cmd_t::SOURCE_WATCHDOG);
+  EXPECT_EQ(zero.source, +mtv3_wheel_cmd_t::SOURCE_WATCHDOG);
   EXPECT_EQ(zero.omega_left, 0.0);
   EXPECT_EQ(zero.frame_sequence, -1);
   ASSERT_TRUE(core.handle_frame(frame(0), 10.2));
@@ -148,7 +148,7 @@ TEST(StationCore, StationCommandsStartStopAndSwitchTheCompensator) {
   loop.compensation = false;
   StationCore core(circle(), loop, params);
   ASSERT_TRUE(core.handle_frame(frame(0), 0.0));
-  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_IDLE);
+  EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_IDLE);
   EXPECT_EQ(core.state(), StationState::kIdle);
 
   station_command_t cmd{};
@@ -158,7 +158,7 @@ TEST(StationCore, StationCommandsStartStopAndSwitchTheCompensator) {
   EXPECT_FALSE(core.handle_command(cmd, 0.0));
   EXPECT_TRUE(core.loop().compensation());
   ASSERT_TRUE(core.handle_frame(frame(1), 0.0));
-  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_TRACKING);
+  EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
   EXPECT_DOUBLE_EQ(core.status().tau, 0.0);  // the reference starts at the first frame after START
   EXPECT_EQ(core.status().compensation, 1);
 
@@ -166,10 +166,10 @@ TEST(StationCore, StationCommandsStartStopAndSwitchTheCompensator) {
   std::vector<std::uint8_t> b(cmd.getEncodedSize());
   cmd.encode(b.data(), 0, static_cast<int>(b.size()));
   EXPECT_TRUE(core.handle_station_command(b.data(), static_cast<int>(b.size()), 0.0));
-  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_STOP);
+  EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_STOP);
   EXPECT_EQ(core.command().omega_right, 0.0);
   ASSERT_TRUE(core.handle_frame(frame(2), 0.0));
-  EXPECT_EQ(core.command().source, mtv3_wheel_cmd_t::SOURCE_IDLE);
+  EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_IDLE);
 
   cmd.command = 99;
   EXPECT_FALSE(core.handle_command(cmd, 0.0));

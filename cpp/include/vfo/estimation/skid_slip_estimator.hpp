@@ -39,9 +39,13 @@ struct SkidSlipEstimatorParams {
 
 /// Skid-slip estimate: what the controller consumes plus the local-frame velocity of Figs. 6, 11, 16.
 struct SkidSlipEstimate {
-  SkidSlip slip;  ///< ω̂_s, v̂_s*, v̂̇_s* (global frame)
+  SkidSlip slip;  ///< ω̂_s, v̂_s*, v̂̇_s* (global frame), scaled by the cautious coefficients
   /// [v̂_sx^l, v̂_sy^l] = R(θ)ᵀ v̂_s*: longitudinal and lateral skid in the robot frame [m/s].
   Eigen::Vector2d v_s_local = Eigen::Vector2d::Zero();
+  /// The same estimate before the cautious coefficients (all δ = 1): what is comparable with the
+  /// true skid-slip of a simulated plant.
+  SkidSlip raw;
+  Eigen::Vector2d v_s_local_raw = Eigen::Vector2d::Zero();  ///< R(θ)ᵀ raw.v_s [m/s]
   double du2_filtered = 0.0;  ///< u̇2ᶠ [m/s²]
 };
 

@@ -16,7 +16,13 @@
 /// combined-slip friction circle with a linear small-slip range as in Pacejka, "Tyre and
 /// Vehicle Dynamics" (2002), which the paper cites. The passive support uses the same law with
 /// one creep speed (support_creep) and μ = support_mu.
+///
+/// Non-uniform grounds: with mu_variation > 0 both μ and support_mu are scaled, at each
+/// contact's position in the global frame, by the same random friction field
+/// μ(x, y)/μ0 = max(1 + mu_variation · f(x, y), 0.1) of friction_field.hpp (f smooth, zero
+/// mean, unit RMS, patches of size patch_size, realisation chosen by field_seed).
 
+#include <cstdint>
 #include <string>
 
 namespace vfo {
@@ -30,6 +36,9 @@ struct GroundParams {
   double creep_lateral = 0.1;           // [m/s] same, lateral direction (tyre side slip is softer than longitudinal)
   double support_mu = 0.3;              // [-] Coulomb coefficient of the passive support (skid/caster) sliding on the ground
   double support_creep = 0.01;          // [m/s] regularisation speed of the support friction (≈ Coulomb above a few cm/s)
+  double mu_variation = 0.0;            // [-] relative RMS of μ and support_mu over the ground, in [0, 1]; 0 = uniform
+  double patch_size = 0.2;              // [m] size of the friction patches (2× the Gaussian correlation length of the field)
+  std::uint64_t field_seed = 1;         // [-] seed of the friction field's realisation
 };
 
 /// Returns the preset "A", "B", "C" or "adhesive"; the values and the open-loop skid they

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "vfo/plant/friction_field.hpp"
 #include "vfo/plant/ground.hpp"
 
 namespace vfo {
@@ -106,6 +107,8 @@ class Mtv3Plant {
   double integration_step() const { return step_; }
   const Mtv3Params& params() const { return params_; }
   const GroundParams& ground() const { return ground_; }
+  /// The ground's friction field (uniform unless ground().mu_variation > 0).
+  const FrictionField& friction_field() const { return field_; }
   const State& state() const { return state_; }
 
  private:
@@ -117,6 +120,7 @@ class Mtv3Plant {
 
   Mtv3Params params_;
   GroundParams ground_;
+  FrictionField field_;
   Eigen::Vector3d normal_ = Eigen::Vector3d::Zero();  // [N] left, right, support
   double step_ = 1e-3;                                // [s]
   State state_ = State::Zero();

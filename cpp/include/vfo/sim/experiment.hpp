@@ -57,6 +57,9 @@ struct ExperimentTrace {
   Eigen::VectorXd omega_s_true, omega_s_est;  ///< [rad/s]
   Rows2 v_s_true, v_s_est;                    ///< global frame [m/s]
   Rows2 v_s_local_true, v_s_local_est;        ///< robot frame [longitudinal, lateral] [m/s]
+  /// Estimates before the cautious coefficients (δ = 1), comparable with the truth.
+  Eigen::VectorXd omega_s_est_raw;  ///< [rad/s]
+  Rows2 v_s_est_raw, v_s_local_est_raw;  ///< [m/s]
   Eigen::Matrix<bool, Eigen::Dynamic, 1> compensation;  ///< compensator state
   Eigen::Matrix<bool, Eigen::Dynamic, 1> frame_valid;   ///< the camera delivered a valid frame
   FrameCounters counters{};        ///< the loop's counts at the end
