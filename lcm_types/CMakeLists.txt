@@ -7,6 +7,10 @@ lcm_wrap_types(
 lcm_add_library(vfo_lcm_types CPP ${vfo_lcm_cpp_headers})
 target_include_directories(vfo_lcm_types INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
 target_link_libraries(vfo_lcm_types INTERFACE lcm-static)
+# lcm_coretypes.h decodes a double by writing it through an int64_t* (__double_decode_array):
+# undefined behaviour under strict aliasing, and GCC -O2 really does drop the store once the
+# decode is inlined (the decoded double stays 0). Every user of the generated C++ types needs this.
+target_compile_options(vfo_lcm_types INTERFACE -fno-strict-aliasing)
 add_library(vfo::lcm_types ALIAS vfo_lcm_types)
 
 # The Python package vfo_lcm: lcm-gen writes the modules, we add the package __init__.

@@ -3,14 +3,13 @@
 
 #include <csignal>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "vfo/config/experiment_config.hpp"
+#include "vfo/lcm/station_config.hpp"
 #include "vfo/lcm/station_core.hpp"
 #include "vfo/lcm/station_driver.hpp"
 
@@ -19,14 +18,6 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 
 void on_signal(int) { g_stop = 1; }
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read config file '" + path + "'");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 
 }  // namespace
 
@@ -53,13 +44,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    vfo::ExperimentConfig config = vfo::default_experiment_config();
     vfo::StationParams station;
-    if (!config_path.empty()) {
-      config = vfo::load_experiment_config_file(config_path);
-      const std::string text = read_file(config_path);
-      station.config_hash = vfo::fnv1a64(text.data(), text.size());
-    }
+    vfo::ExperimentConfig config = vfo::load_station_config(config_path, station);
     vfo::LcmConfig& lcm = config.lcm;
     if (!url.empty()) lcm.url = url;
     if (!vision.empty()) lcm.vision_channel = vision;
@@ -72,8 +58,8 @@ int main(int argc, char** argv) {
     options.lcm = lcm;
     if (quiet) options.print_period = 0.0;
 
-    vfo::StationCore core(vfo::make_trajectory(config.trajectory), config.experiment.loop, station);
-    vfo::StationDriver driver(core, options);
+    const auto core = vfo::make_station_core(config, station);
+    vfo::StationDriver driver(*core, options);
 
     struct sigaction sa {};
     sa.sa_handler = on_signal;

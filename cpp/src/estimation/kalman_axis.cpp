@@ -35,21 +35,46 @@ void KalmanAxis::initialise(double y) noexcept {
 KalmanAxis::State KalmanAxis::predicted(double T) const noexcept { return transition(T) * z_; }
 
 void KalmanAxis::predict(double T) noexcept {
-  const Eigen::Matrix3d F = transition(T);
-  z_ = F * z_;
-  P_ = F * P_ * F.transpose() + W_;
+  // z ← F z, P ← F P Fᵀ + W written out for F = [[1,T,0],[0,1,T],[0,0,1]]: the same products
+  // as the 3×3 matrix form (the dropped terms are exact ×1 and +0), ~5× faster.
+  z_[0] += T * z_[1];
+  z_[1] += T * z_[2];
+  Eigen::Matrix3d A;  // F P
+  for (int j = 0; j < 3; ++j) {
+    A(0, j) = P_(0, j) + T * P_(1, j);
+    A(1, j) = P_(1, j) + T * P_(2, j);
+    A(2, j) = P_(2, j);
+  }
+  for (int i = 0; i < 3; ++i) {  // (F P) Fᵀ + W, W diagonal
+    P_(i, 0) = A(i, 0) + T * A(i, 1) + (i == 0 ? W_(0, 0) : 0.0);
+    P_(i, 1) = A(i, 1) + T * A(i, 2) + (i == 1 ? W_(1, 1) : 0.0);
+    P_(i, 2) = A(i, 2) + (i == 2 ? W_(2, 2) : 0.0);
+  }
 }
 
 void KalmanAxis::correct(double y) noexcept {
   // Scalar innovation: S = cᵀPc + σy² = P(0,0) + σy², so the solve is one division.
   const double r = params_.sigma_y * params_.sigma_y;
-  const Eigen::Vector3d Pc = P_.col(0);
-  const double S = Pc[0] + r;
-  const Eigen::Vector3d K = Pc / S;
-  z_ += K * (y - z_[0]);
-  Eigen::Matrix3d I_KC = Eigen::Matrix3d::Identity();
-  I_KC.col(0) -= K;
-  P_ = I_KC * P_ * I_KC.transpose() + (K * r) * K.transpose();
+  const double S = P_(0, 0) + r;
+  const double K[3] = {P_(0, 0) / S, P_(1, 0) / S, P_(2, 0) / S};
+  const double innovation = y - z_[0];
+  for (int i = 0; i < 3; ++i) z_[i] += K[i] * innovation;
+  // Joseph form P ← (I − K cᵀ) P (I − K cᵀ)ᵀ + K r Kᵀ written out: I − K cᵀ differs from I only
+  // in column 0, [1 − K0, −K1, −K2]. The same products as the matrix form (dropped terms are
+  // exact ×1 and +0).
+  const double a0 = 1.0 - K[0];
+  Eigen::Matrix3d A;  // (I − K cᵀ) P
+  for (int j = 0; j < 3; ++j) {
+    A(0, j) = a0 * P_(0, j);
+    A(1, j) = P_(1, j) - K[1] * P_(0, j);
+    A(2, j) = P_(2, j) - K[2] * P_(0, j);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double Kr = K[i] * r;
+    P_(i, 0) = A(i, 0) * a0 + Kr * K[0];
+    P_(i, 1) = (A(i, 1) - A(i, 0) * K[1]) + Kr * K[1];
+    P_(i, 2) = (A(i, 2) - A(i, 0) * K[2]) + Kr * K[2];
+  }
 }
 
 }  // namespace vfo

@@ -52,8 +52,8 @@ SkidSlipEstimate SkidSlipEstimator::estimate(const PoseFilter& filter) const noe
   out.slip.omega_s = params_.delta_omega * out.raw.omega_s;
   out.slip.v_s = Eigen::Vector2d(params_.delta_x, params_.delta_y).cwiseProduct(out.raw.v_s);
   out.slip.dv_s = Eigen::Vector2d(params_.delta_x, params_.delta_y).cwiseProduct(out.raw.dv_s);
-  const double c = std::cos(z_q[0]);
-  const double s = std::sin(z_q[0]);
+  const double c = ca;  // R(θ) at ẑ1q: the same angle as (32)–(33)
+  const double s = sa;
   const auto to_local = [c, s](const Eigen::Vector2d& v) {
     return Eigen::Vector2d(c * v[0] + s * v[1], -s * v[0] + c * v[1]);
   };

@@ -4,6 +4,12 @@
 #include <stdexcept>
 
 namespace vfo {
+namespace {
+
+// What the controller is fed while the compensator is OFF: the nominal VFO law.
+const SkidSlip kNoSlip{};
+
+}  // namespace
 
 TrackingLoop::TrackingLoop(std::shared_ptr<const Trajectory> trajectory,
                            const TrackingLoopParams& params)
@@ -72,7 +78,6 @@ void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose) noexcept {
   status_.velocity_estimate = filter_.velocity();
   status_.acceleration_estimate = filter_.acceleration();
   status_.skid_slip = estimator_.estimate(filter_);
-  static const SkidSlip kNoSlip{};
   status_.control = controller_.compute(status_.reference, pose,
                                         compensation_ ? status_.skid_slip.slip : kNoSlip);
   status_.command = wheels_.to_wheels(status_.control.u1, status_.control.u2);

@@ -5,6 +5,8 @@
 namespace vfo {
 
 double wrap_angle(double angle) {
+  // Already in (−π, π]: remainder would return it unchanged (n = 0, also at the tie x = π).
+  if (angle > -kPi && angle <= kPi) return angle;
   if (!std::isfinite(angle)) return angle;
   double wrapped = std::remainder(angle, 2.0 * kPi);  // in [−π, π]
   if (wrapped <= -kPi) wrapped += 2.0 * kPi;

@@ -154,18 +154,14 @@ Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
   const Eigen::Vector2d arm_s(p.support_x - p.com_offset, 0.0);
   const Eigen::Vector2d rim_l(r * x[kWheelL], 0.0);
   const Eigen::Vector2d rim_r(r * x[kWheelR], 0.0);
-  // Local friction at each contact's global position (CoM + R(θ) arm).
-  const auto local = [&](const Eigen::Vector2d& arm) {
-    return field_.factor(x[kComX] + c * arm.x() - s * arm.y(), x[kComY] + s * arm.x() + c * arm.y());
-  };
   const Eigen::Vector2d f_l = creep_force(point_velocity(vel_body, w, arm_l) - rim_l,
-                                          local(arm_l) * ground_.mu * normal_[0],
+                                          contact_factor_[0] * ground_.mu * normal_[0],
                                           ground_.creep_longitudinal, ground_.creep_lateral);
   const Eigen::Vector2d f_r = creep_force(point_velocity(vel_body, w, arm_r) - rim_r,
-                                          local(arm_r) * ground_.mu * normal_[1],
+                                          contact_factor_[1] * ground_.mu * normal_[1],
                                           ground_.creep_longitudinal, ground_.creep_lateral);
   const Eigen::Vector2d f_s = creep_force(point_velocity(vel_body, w, arm_s),
-                                          local(arm_s) * ground_.support_mu * normal_[2],
+                                          contact_factor_[2] * ground_.support_mu * normal_[2],
                                           ground_.support_creep, ground_.support_creep);
   const Eigen::Vector2d f_body = f_l + f_r + f_s;
 
@@ -200,7 +196,25 @@ Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
   return dx;
 }
 
+void Mtv3Plant::update_contact_friction() {
+  if (field_.uniform()) {
+    contact_factor_.setOnes();
+    return;
+  }
+  const Mtv3Params& p = params_;
+  const double c = std::cos(state_[kTheta]);
+  const double s = std::sin(state_[kTheta]);
+  const double half_b = p.track_width / 2.0;
+  // Contact arms from the CoM (body frame): left wheel, right wheel, support.
+  const Eigen::Vector2d arms[3] = {{-p.com_offset, half_b}, {-p.com_offset, -half_b}, {p.support_x - p.com_offset, 0.0}};
+  for (int i = 0; i < 3; ++i) {
+    contact_factor_[i] = field_.factor(state_[kComX] + c * arms[i].x() - s * arms[i].y(),
+                                       state_[kComY] + s * arms[i].x() + c * arms[i].y());
+  }
+}
+
 void Mtv3Plant::rk4_step(double h) {
+  update_contact_friction();
   const State k1 = derivative(state_);
   const State k2 = derivative(state_ + 0.5 * h * k1);
   const State k3 = derivative(state_ + 0.5 * h * k2);

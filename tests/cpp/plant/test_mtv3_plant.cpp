@@ -20,8 +20,15 @@ Eigen::Vector2d wheels_for(const Mtv3Params& p, double u1, double u2) {
   return {(u2 - u1 * half_b) / p.wheel_radius, (u2 + u1 * half_b) / p.wheel_radius};
 }
 
-Mtv3Plant circle_plant(const std::string& ground) {
-  Mtv3Plant plant({}, ground_preset(ground));
+// The preset with its friction field switched off (the base μ0 of the ground).
+GroundParams uniform_preset(const std::string& ground) {
+  GroundParams g = ground_preset(ground);
+  g.mu_variation = 0.0;
+  return g;
+}
+
+Mtv3Plant circle_plant(const GroundParams& ground) {
+  Mtv3Plant plant({}, ground);
   plant.reset(Eigen::Vector3d::Zero(), kU2, kU1);
   const Eigen::Vector2d w = wheels_for(plant.params(), kU1, kU2);
   plant.set_wheel_command(w[0], w[1]);
@@ -36,7 +43,7 @@ struct CircleStats {
 };
 
 CircleStats run_open_loop_circle(const std::string& ground) {
-  Mtv3Plant plant = circle_plant(ground);
+  Mtv3Plant plant = circle_plant(uniform_preset(ground));
   CircleStats st;
   int n = 0;
   for (int k = 1; k <= 64 * 10; ++k) {
@@ -73,7 +80,7 @@ TEST(Mtv3Plant, ResetRollsWithoutSkid) {
 // Measured: skid 0.8 mm/s, position error ≤ 6.3 mm, from a yaw creep ω_s ≈ 0.002 rad/s (the
 // wheels' lateral force acts 6 mm off the CoM) plus the start-up transient of the PI loops.
 TEST(Mtv3Plant, AdhesiveGroundFollowsKinematicUnicycle) {
-  Mtv3Plant plant = circle_plant("adhesive");
+  Mtv3Plant plant = circle_plant(ground_preset("adhesive"));
   double max_skid = 0.0;
   double max_position_error = 0.0;
   for (int k = 1; k <= 64 * 5; ++k) {
@@ -89,8 +96,10 @@ TEST(Mtv3Plant, AdhesiveGroundFollowsKinematicUnicycle) {
   EXPECT_NEAR(plant.pose()[0], kU1 * 5.0, 0.02);
 }
 
-// Calibration of ground.cpp: lateral skid of the open-loop paper circle, paper Sec. 4.3 reports
-// about 0.1 m/s in the mean (outwards, i.e. −y for a left turn), more on C.
+// Calibration of ground.cpp, base friction μ0 (field off): lateral skid of the open-loop paper
+// circle, paper Sec. 4.3 reports about 0.1 m/s in the mean (outwards, i.e. −y for a left turn),
+// more on C. With the field on, the open-loop robot (no position feedback) drifts over other
+// patches; the closed-loop figures are checked in tests/cpp/sim/test_experiment_calibration.cpp.
 TEST(Mtv3Plant, OpenLoopCircleLateralSkidMatchesCalibration) {
   const CircleStats a = run_open_loop_circle("A");
   const CircleStats b = run_open_loop_circle("B");
@@ -198,6 +207,29 @@ TEST(Mtv3Plant, DeterministicBitIdentical) {
   EXPECT_EQ(a.time(), b.time());
 }
 
+// mu_variation = 0 must reproduce the uniform ground bit for bit, whatever the other field
+// parameters; a non-zero variation must change the motion.
+TEST(Mtv3Plant, FrictionFieldOffIsUniformAndOnChangesTheMotion) {
+  GroundParams uniform = uniform_preset("C");
+  GroundParams other_field = uniform;
+  other_field.patch_size = 0.5;
+  other_field.field_seed = 1234;
+  GroundParams patchy = ground_preset("C");
+  ASSERT_GT(patchy.mu_variation, 0.0);
+  Mtv3Plant a = circle_plant(uniform);
+  Mtv3Plant b = circle_plant(other_field);
+  Mtv3Plant c = circle_plant(patchy);
+  EXPECT_TRUE(a.friction_field().uniform());
+  EXPECT_FALSE(c.friction_field().uniform());
+  for (int k = 0; k < 64 * 3; ++k) {
+    a.advance(kFrame);
+    b.advance(kFrame);
+    c.advance(kFrame);
+  }
+  EXPECT_TRUE(a.state() == b.state());
+  EXPECT_GT((a.pose() - c.pose()).norm(), 1e-3);
+}
+
 TEST(Mtv3Plant, AdvanceCoversNonMultipleDurationExactly) {
   Mtv3Plant plant;
   plant.set_wheel_command(10.0, 10.0);
@@ -276,6 +308,9 @@ TEST(Mtv3Plant, InvalidGroundThrows) {
   expect_bad([](GroundParams& g) { g.creep_lateral = -0.1; }, "creep_lateral");
   expect_bad([](GroundParams& g) { g.support_mu = -0.1; }, "support_mu");
   expect_bad([](GroundParams& g) { g.support_creep = 0.0; }, "support_creep");
+  expect_bad([](GroundParams& g) { g.mu_variation = -0.1; }, "mu_variation");
+  expect_bad([](GroundParams& g) { g.mu_variation = 2.0; }, "mu_variation");
+  expect_bad([](GroundParams& g) { g.patch_size = 0.0; }, "patch_size");
 }
 
 TEST(GroundPreset, UnknownNameThrowsNamingIt) {
@@ -287,6 +322,7 @@ TEST(GroundPreset, UnknownNameThrowsNamingIt) {
   }
   EXPECT_EQ(ground_preset("B").name, "B");
   EXPECT_LT(ground_preset("C").mu, ground_preset("A").mu);  // C is the most slippery
+  EXPECT_EQ(ground_preset("adhesive").mu_variation, 0.0);   // the nominal model stays uniform
 }
 
 }  // namespace

@@ -116,11 +116,16 @@ class Mtv3Plant {
                kTorqueL, kTorqueR, kIntegralL, kIntegralR };
 
   State derivative(const State& s) const;
+  // Samples the friction field at the three contacts of state_ into contact_factor_. Done once
+  // per RK4 step (≤ 1 ms, ≤ 1 mm of travel against patch wavelengths of several cm): μ is
+  // held over the step, which costs a quarter of sampling it at every stage.
+  void update_contact_friction();
   void rk4_step(double h);
 
   Mtv3Params params_;
   GroundParams ground_;
   FrictionField field_;
+  Eigen::Vector3d contact_factor_ = Eigen::Vector3d::Ones();  // [-] local μ/μ0: left, right, support
   Eigen::Vector3d normal_ = Eigen::Vector3d::Zero();  // [N] left, right, support
   double step_ = 1e-3;                                // [s]
   State state_ = State::Zero();

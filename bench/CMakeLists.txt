@@ -1,0 +1,9 @@
+# vfo_bench: Google Benchmark programs of the per-step components, the plant and the whole paper
+# experiment. Benchmarks, not tests: nothing here fails on speed. `python bench/run_all.py` runs
+# this binary with --benchmark_format=json next to the Python benchmarks.
+find_package(benchmark REQUIRED)
+
+file(GLOB VFO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*.cpp)
+add_executable(vfo_bench ${VFO_BENCH_SOURCES})
+target_link_libraries(vfo_bench PRIVATE vfo::core benchmark::benchmark benchmark::benchmark_main)
+target_compile_options(vfo_bench PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,0 +1,25 @@
+#pragma once
+// Shared inputs of the benchmarks: the paper's experiment parameters and a recorded stream of
+// vision frames (the closed loop on ground A), so that the per-step benchmarks see the same
+// numbers the loop sees in the 90 s experiment.
+
+#include <memory>
+#include <vector>
+
+#include "vfo/config/experiment_config.hpp"
+#include "vfo/sim/experiment.hpp"
+
+namespace vfo::bench {
+
+/// One vision frame as the tracking loop receives it.
+struct Frame {
+  double t, theta, x, y;  // [s, rad, m, m]
+};
+
+/// Frames of the paper experiment (warm-up included) on `ground`, recorded once per process.
+const std::vector<Frame>& paper_frames(const char* ground = "A");
+
+/// The paper's configuration (configs/paper.toml defaults).
+const ExperimentConfig& paper_config();
+
+}  // namespace vfo::bench

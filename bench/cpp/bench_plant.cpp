@@ -1,0 +1,33 @@
+// One plant step: Mtv3Plant::advance(1e-3), i.e. 1 ms of RK4 (sub-stepped on stiff grounds)
+// with the creep-law friction at three contacts, driving the paper circle.
+
+#include <benchmark/benchmark.h>
+
+#include "bench_common.hpp"
+#include "vfo/plant/mtv3_plant.hpp"
+
+namespace vfo::bench {
+namespace {
+
+void plant_step(benchmark::State& state, const char* ground, double mu_variation) {
+  GroundParams g = ground_preset(ground);
+  g.mu_variation = mu_variation;
+  Mtv3Plant plant(paper_config().experiment.robot, g);
+  const double r = 0.02, half_b = 0.033, v = 0.93, w = 3.1;
+  plant.reset(Eigen::Vector3d::Zero(), v, w);
+  plant.set_wheel_command((v - w * half_b) / r, (v + w * half_b) / r);
+  for (auto _ : state) {
+    plant.advance(1e-3);
+    benchmark::DoNotOptimize(plant.state());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["substeps"] = 1e-3 / plant.integration_step();
+}
+
+BENCHMARK_CAPTURE(plant_step, A, "A", 0.0)->Name("BM_Mtv3Plant_advance_1ms/A");
+BENCHMARK_CAPTURE(plant_step, B, "B", 0.0)->Name("BM_Mtv3Plant_advance_1ms/B");
+BENCHMARK_CAPTURE(plant_step, C, "C", 0.0)->Name("BM_Mtv3Plant_advance_1ms/C");
+BENCHMARK_CAPTURE(plant_step, A_field, "A", 0.2)->Name("BM_Mtv3Plant_advance_1ms/A_mu_variation_0.2");
+
+}  // namespace
+}  // namespace vfo::bench

@@ -1,0 +1,90 @@
+// Binding of vfo::StationCore (vfo/lcm/station_core.hpp): the station's exact per-message logic,
+// driven from Python by raw LCM message bytes (vfo_py.replay). Messages go in and out as bytes;
+// decode them with the vfo_lcm package.
+
+#include <string>
+
+#include "bindings.hpp"
+#include "vfo/lcm/station_config.hpp"
+#include "vfo/lcm/station_core.hpp"
+
+namespace py = pybind11;
+
+namespace vfo::bindings {
+
+void bind_lcm(py::module_& m);
+
+namespace {
+
+template <typename Msg>
+py::bytes encode(const Msg& msg) {
+  std::string buf(static_cast<std::size_t>(msg.getEncodedSize()), '\0');
+  msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  return py::bytes(buf);
+}
+
+}  // namespace
+
+void bind_lcm(py::module_& m) {
+  py::class_<StationCore>(m, "StationCore",
+                          "vfo-station's logic without transport: bytes of vfo_lcm messages in, "
+                          "wheel command and status out.")
+      .def(py::init([](std::shared_ptr<const Trajectory> trajectory,
+                       const TrackingLoopParams& loop, double watchdog_timeout, bool autostart,
+                       std::int64_t config_hash) {
+             StationParams p;
+             p.watchdog_timeout = watchdog_timeout;
+             p.autostart = autostart;
+             p.config_hash = config_hash;
+             return std::make_unique<StationCore>(std::move(trajectory), loop, p);
+           }),
+           py::arg("trajectory"), py::arg("loop_params") = TrackingLoopParams{},
+           py::arg("watchdog_timeout") = 0.1, py::arg("autostart") = true,
+           py::arg("config_hash") = 0)
+      .def_static(
+          "from_config",
+          [](const std::string& config_path, double watchdog_timeout, bool autostart) {
+            StationParams p;
+            const ExperimentConfig config = load_station_config(config_path, p);
+            p.watchdog_timeout = watchdog_timeout > 0.0 ? watchdog_timeout : config.lcm.watchdog_timeout;
+            p.autostart = autostart;
+            return make_station_core(config, p);
+          },
+          py::arg("config_path") = "", py::arg("watchdog_timeout") = -1.0,
+          py::arg("autostart") = true,
+          "The station vfo-station builds from the TOML at config_path ('' = defaults); "
+          "watchdog_timeout <= 0 takes [lcm] watchdog_timeout.")
+      .def(
+          "handle_vision",
+          [](StationCore& c, const py::bytes& data, double now) {
+            const std::string_view v(data);
+            return c.handle_vision(v.data(), static_cast<int>(v.size()), now);
+          },
+          py::arg("data"), py::arg("now") = 0.0,
+          "Bytes of one vision message -> True if a new wheel command is to be published.")
+      .def(
+          "handle_station_command",
+          [](StationCore& c, const py::bytes& data, double now) {
+            const std::string_view v(data);
+            return c.handle_station_command(v.data(), static_cast<int>(v.size()), now);
+          },
+          py::arg("data"), py::arg("now") = 0.0)
+      .def("check_watchdog", &StationCore::check_watchdog, py::arg("now"))
+      .def("command_bytes", [](const StationCore& c) { return encode(c.command()); },
+           "The last wheel command, encoded (vfo_lcm.mtv3_wheel_cmd_t).")
+      .def("status_bytes", [](const StationCore& c) { return encode(c.status()); },
+           "The status, encoded (vfo_lcm.vfo_status_t).")
+      .def_property_readonly("command",
+                             [](const StationCore& c) {
+                               const auto& k = c.command();
+                               return py::make_tuple(k.omega_left, k.omega_right, k.frame_sequence,
+                                                     static_cast<int>(k.source));
+                             },
+                             "(omega_left, omega_right, frame_sequence, source) of the last command.")
+      .def_property_readonly("state", [](const StationCore& c) { return static_cast<int>(c.state()); })
+      .def_property_readonly("config_hash", [](const StationCore& c) { return c.params().config_hash; })
+      .def_property_readonly("watchdog_timeout",
+                             [](const StationCore& c) { return c.params().watchdog_timeout; });
+}
+
+}  // namespace vfo::bindings

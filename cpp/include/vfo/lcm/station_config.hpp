@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// Building a StationCore from the experiment TOML format (vfo/config/experiment_config.hpp), the
+/// same way vfo-station and the Python replay do, so that a replay runs the station's exact code.
+
+#include <memory>
+#include <string>
+
+#include "vfo/config/experiment_config.hpp"
+#include "vfo/lcm/station_core.hpp"
+
+namespace vfo {
+
+/// Loads the TOML file at `path` (empty: default_experiment_config()) and sets
+/// `params.config_hash` to the FNV-1a hash of the file's text (0 for the defaults).
+/// @throws std::invalid_argument on an unreadable file or a bad key (named).
+ExperimentConfig load_station_config(const std::string& path, StationParams& params);
+
+/// The station of `config` (its loop parameters and trajectory) with `params`.
+/// @throws std::invalid_argument on an invalid parameter (named).
+std::unique_ptr<StationCore> make_station_core(const ExperimentConfig& config,
+                                               const StationParams& params);
+
+}  // namespace vfo

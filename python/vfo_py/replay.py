@@ -1,0 +1,275 @@
+"""Replay of a recorded vfo-station run (an ``lcm-logger`` log) through the station's own code.
+
+The log's vision frames and station commands are fed, in the order the logger received them, to
+:class:`vfo_py._core.StationCore` — the very C++ object vfo-station runs, built from the same
+TOML — and every recomputed wheel command that answers a frame is compared, bit for bit, with
+the command the live station published for that frame (matched by frame sequence and utime).
+For a log written by the same version and configuration the largest difference is exactly zero.
+
+The station's watchdog timeout and start mode are read from the log's first status message; the
+configuration's identity is checked against the hash the station published. The recorded
+statuses become a :class:`vfo_py.trace.Trace`, so ``vfo replay LOG --out DIR`` draws the same
+figures and writes the same table as an experiment (signals only a simulation knows, such as the
+true skid-slip, are NaN).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import math
+import sys
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+__all__ = ["ReplayResult", "replay", "main"]
+
+# Defaults of vfo::LcmConfig (vfo/config/experiment_config.hpp).
+DEFAULT_CHANNELS = {
+    "vision": "VISION_POSE",
+    "command": "MTV3_WHEEL_CMD",
+    "status": "VFO_STATUS",
+    "station_command": "VFO_COMMAND",
+    "wheel_state": "MTV3_WHEEL_STATE",
+}
+
+
+@dataclasses.dataclass
+class ReplayResult:
+    """Outcome of :func:`replay`.
+
+    Attributes:
+        frames: messages on the vision channel in the log.
+        compared: frame-answering commands present both in the log and in the replay.
+        max_abs_diff: largest |recorded − recomputed| over both wheels of the compared
+            commands [rad/s]; 0.0 means bit-for-bit identical.
+        mismatches: compared commands that are not bit-identical.
+        missing_in_log: commands the replay produced that the log lacks (logger lost them).
+        missing_in_replay: recorded frame commands the replay did not produce.
+        config_hash_recorded / config_hash_replay: FNV-1a of the station's TOML (0 = defaults).
+        watchdog_timeout: the station's vision timeout read from the log [s].
+        latency: statistics of the station's receive → publish latency recorded in the status
+            messages [s]: count, median, p99, max.
+        status: recorded status signals (name → array, one row per frame-answering status).
+    """
+
+    frames: int
+    compared: int
+    max_abs_diff: float
+    mismatches: int
+    missing_in_log: int
+    missing_in_replay: int
+    config_hash_recorded: int
+    config_hash_replay: int
+    watchdog_timeout: float
+    latency: dict[str, float]
+    status: dict[str, np.ndarray] = dataclasses.field(repr=False)
+
+    @property
+    def config_matches(self) -> bool:
+        return self.config_hash_recorded == self.config_hash_replay
+
+    @property
+    def exact(self) -> bool:
+        """Every compared command bit-identical, none missing on the replay side, same config."""
+        return (self.compared > 0 and self.mismatches == 0 and self.missing_in_replay == 0
+                and self.config_matches)
+
+    def summary(self) -> str:
+        lat = self.latency
+        return "\n".join([
+            f"frames {self.frames}, commands compared {self.compared}, "
+            f"max |recorded - recomputed| {self.max_abs_diff:.3g} rad/s, mismatches {self.mismatches}, "
+            f"missing in log {self.missing_in_log}, missing in replay {self.missing_in_replay}",
+            f"config hash recorded {self.config_hash_recorded:#018x} replay {self.config_hash_replay:#018x}"
+            f" ({'same' if self.config_matches else 'DIFFERENT'}), watchdog {self.watchdog_timeout:g} s",
+            f"station latency over {int(lat['count'])} frames: median {1e3 * lat['median']:.3f} ms, "
+            f"p99 {1e3 * lat['p99']:.3f} ms, max {1e3 * lat['max']:.3f} ms",
+        ])
+
+
+def _percentiles(samples: list[float]) -> dict[str, float]:
+    """Nearest-rank median and 99th percentile (as vfo::latency_stats)."""
+    if not samples:
+        return {"count": 0, "median": math.nan, "p99": math.nan, "max": math.nan}
+    s = sorted(samples)
+
+    def rank(p: float) -> float:
+        k = math.ceil(p * len(s))
+        return s[min(len(s) - 1, max(k, 1) - 1)]
+
+    return {"count": len(s), "median": rank(0.5), "p99": rank(0.99), "max": s[-1]}
+
+
+_STATUS_FIELDS = ("t", "tau", "utime", "frame_sequence", "state", "compensation", "reference",
+                  "pose_used", "error", "error_norm", "u1", "u2", "omega_left", "omega_right",
+                  "theta_a", "e_a", "H", "omega_s_est", "v_s_est", "v_s_local_est", "last_latency")
+
+
+def replay(*, log_path: str | Path, config: str | Path | None = None,
+           channels: dict[str, str] | None = None) -> ReplayResult:
+    """Re-runs the station on the log at ``log_path`` and compares its wheel commands.
+
+    Args:
+        log_path: an ``lcm-logger`` log of a vfo-station run.
+        config: the TOML file the station ran with (None: the built-in defaults).
+        channels: channel names overriding :data:`DEFAULT_CHANNELS` (keys as there).
+
+    Raises:
+        ValueError: the log has no vfo status message (not a station log), or a bad config.
+        FileNotFoundError: no such log.
+    """
+    import lcm  # the wheel's runtime: EventLog
+
+    import vfo_lcm
+    from vfo_py import _core
+
+    ch = {**DEFAULT_CHANNELS, **(channels or {})}
+    path = Path(log_path)
+    if not path.is_file():
+        raise FileNotFoundError(f"no LCM log at {path}")
+    log = lcm.EventLog(str(path), "r")
+    events = [(ev.channel, ev.data) for ev in log]
+    log.close()
+
+    first_status = None
+    for channel, data in events:
+        if channel == ch["status"]:
+            try:
+                first_status = vfo_lcm.vfo_status_t.decode(data)
+                break
+            except ValueError:
+                continue
+    if first_status is None:
+        raise ValueError(f"{path}: no {ch['status']} message decodes as vfo_status_t; not a vfo-station log")
+
+    core = _core.StationCore.from_config(str(config) if config is not None else "",
+                                         watchdog_timeout=first_status.watchdog_timeout,
+                                         autostart=bool(first_status.autostart))
+    recorded: dict[tuple[int, int], tuple[float, float]] = {}
+    recomputed: dict[tuple[int, int], tuple[float, float]] = {}
+    statuses: list[Any] = []
+    frames = 0
+    for channel, data in events:
+        if channel == ch["vision"]:
+            frames += 1
+            if core.handle_vision(data):
+                cmd = vfo_lcm.mtv3_wheel_cmd_t.decode(core.command_bytes())
+                if cmd.frame_sequence >= 0:
+                    recomputed[(cmd.frame_sequence, cmd.utime)] = (cmd.omega_left, cmd.omega_right)
+        elif channel == ch["station_command"]:
+            core.handle_station_command(data)
+        elif channel == ch["command"]:
+            try:
+                cmd = vfo_lcm.mtv3_wheel_cmd_t.decode(data)
+            except ValueError:
+                continue
+            if cmd.frame_sequence >= 0:
+                recorded[(cmd.frame_sequence, cmd.utime)] = (cmd.omega_left, cmd.omega_right)
+        elif channel == ch["status"]:
+            try:
+                s = vfo_lcm.vfo_status_t.decode(data)
+            except ValueError:
+                continue
+            if s.frame_sequence >= 0 and s.state == vfo_lcm.vfo_status_t.STATE_RUNNING:
+                statuses.append(s)
+
+    common = recorded.keys() & recomputed.keys()
+    max_diff = 0.0
+    mismatches = 0
+    for key in common:
+        a, b = recorded[key], recomputed[key]
+        if a != b:
+            mismatches += 1
+            max_diff = max(max_diff, abs(a[0] - b[0]), abs(a[1] - b[1]))
+
+    # One status per frame: the last one with that frame's sequence (a rejected frame repeats it).
+    by_frame: dict[int, Any] = {}
+    for s in statuses:
+        by_frame[s.frame_sequence] = s
+    rows = [by_frame[k] for k in sorted(by_frame)]
+    signals = {name: np.array([getattr(s, name) for s in rows], dtype=float) for name in _STATUS_FIELDS}
+    latencies = [s.last_latency for s in rows if s.last_latency > 0.0]
+    return ReplayResult(
+        frames=frames,
+        compared=len(common),
+        max_abs_diff=max_diff,
+        mismatches=mismatches,
+        missing_in_log=len(recomputed.keys() - recorded.keys()),
+        missing_in_replay=len(recorded.keys() - recomputed.keys()),
+        config_hash_recorded=int(first_status.config_hash),
+        config_hash_replay=int(core.config_hash),
+        watchdog_timeout=float(first_status.watchdog_timeout),
+        latency=_percentiles(latencies),
+        status=signals,
+    )
+
+
+def to_trace(result: ReplayResult, *, ground: str = "log") -> Any:
+    """The recorded status signals as a :class:`vfo_py.trace.Trace` (time axis τ; signals only a
+    simulation knows are NaN)."""
+    from vfo_py.trace import Trace
+
+    s = result.status
+    n = len(s["t"])
+    nan1 = np.full(n, np.nan)
+    nan2 = np.full((n, 2), np.nan)
+    tau = s["tau"] if n else np.zeros(0)
+    signals = {
+        "t": tau,
+        "q": s["pose_used"].reshape(n, 3),
+        "q_ref": s["reference"].reshape(n, 3),
+        "e": s["error"].reshape(n, 3),
+        "e_norm": s["error_norm"],
+        "delta_s": nan1,
+        "u1": s["u1"],
+        "u2": s["u2"],
+        "omega_left": s["omega_left"],
+        "omega_right": s["omega_right"],
+        "H_norm": np.hypot(s["H"].reshape(n, 2)[:, 0], s["H"].reshape(n, 2)[:, 1]),
+        "omega_s_true": nan1,
+        "omega_s_est": s["omega_s_est"],
+        "v_s_true": nan2,
+        "v_s_est": s["v_s_est"].reshape(n, 2),
+        "v_s_local_true": nan2,
+        "v_s_local_est": s["v_s_local_est"].reshape(n, 2),
+        "compensation": s["compensation"].astype(bool),
+        "theta_a": s["theta_a"],
+        "e_a": s["e_a"],
+    }
+    return Trace(signals, meta={"ground": ground, "source": "lcm log replay"})
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``vfo replay LOG [--config TOML] [--out DIR]``: exit status 0 when the replay is exact."""
+    parser = argparse.ArgumentParser(prog="vfo replay", description=__doc__.split("\n\n")[0])
+    parser.add_argument("log", help="lcm-logger log of a vfo-station run")
+    parser.add_argument("--config", default=None, help="the TOML the station ran with (default: built-in)")
+    parser.add_argument("--out", default=None, help="write the experiment figures and table here")
+    parser.add_argument("--ground", default="log", help="label of the figures (e.g. A)")
+    for key, default in DEFAULT_CHANNELS.items():
+        parser.add_argument(f"--{key.replace('_', '-')}-channel", dest=f"ch_{key}", default=default)
+    args = parser.parse_args(argv)
+    try:
+        result = replay(log_path=args.log, config=args.config,
+                        channels={k: getattr(args, f"ch_{k}") for k in DEFAULT_CHANNELS})
+    except (ValueError, FileNotFoundError) as err:
+        print(f"vfo replay: error: {err}", file=sys.stderr)
+        return 2
+    print(result.summary())
+    if args.out is not None and len(result.status["t"]) > 1:
+        from vfo_py import plots
+
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        trace = to_trace(result, ground=args.ground)
+        figures = plots.write_figures(trace, out, ground=args.ground, show_warmup=True)
+        (out / "summary.txt").write_text(trace.summary() + "\n" + result.summary() + "\n", encoding="utf-8")
+        print(f"figures: {', '.join(str(p) for p in figures.values())}; table: {out / 'summary.txt'}")
+    return 0 if result.exact else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,152 @@
+#include "vfo/plant/friction_field.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace vfo {
+namespace {
+
+constexpr double kPatch = 0.15;  // [m]
+constexpr double kPi = 3.141592653589793;
+
+struct Moments {
+  double mean = 0.0;
+  double rms = 0.0;
+};
+
+// Spatial moments of f over a square of 100 patch sizes (the longest mode wavelength is ≈ 15
+// patch sizes, so its residual mean over the square is ≲ 0.02), from 100 000 uniform points.
+Moments spatial_moments(const FrictionField& field) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> coordinate(0.0, 100.0 * kPatch);
+  constexpr int kSamples = 100000;
+  double sum = 0.0;
+  double sum_sq = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    const double f = field.shape(coordinate(rng), coordinate(rng));
+    sum += f;
+    sum_sq += f * f;
+  }
+  return {sum / kSamples, std::sqrt(sum_sq / kSamples)};
+}
+
+// Spatial correlation E[f(p) f(p + r u)] / E[f²] over random points p and directions u.
+double correlation_at(const FrictionField& field, double lag) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coordinate(0.0, 100.0 * kPatch);
+  std::uniform_real_distribution<double> direction(0.0, 2.0 * kPi);
+  constexpr int kSamples = 40000;
+  double cross = 0.0;
+  double power = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    const double x = coordinate(rng);
+    const double y = coordinate(rng);
+    const double a = direction(rng);
+    const double f0 = field.shape(x, y);
+    cross += f0 * field.shape(x + lag * std::cos(a), y + lag * std::sin(a));
+    power += f0 * f0;
+  }
+  return cross / power;
+}
+
+TEST(FrictionField, ZeroMeanUnitRmsOverLargeArea) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Moments m = spatial_moments(FrictionField(0.2, kPatch, seed));
+    EXPECT_NEAR(m.mean, 0.0, 0.03) << "seed " << seed;
+    EXPECT_NEAR(m.rms, 1.0, 0.02) << "seed " << seed;
+  }
+}
+
+// Gaussian covariance ρ(r) = exp(−r²/(2ℓ²)), ℓ = patch_size/2: ρ(ℓ/2) = e^(−1/8) = 0.88,
+// ρ(patch_size) = e^(−2) = 0.135, ρ(3 patch_size) = e^(−18) ≈ 0. A realisation with N = 24
+// modes has (1/N) Σ J0(|k_i| r) instead; with the stratified radii it stays within ≈ 0.01 of ρ
+// (seeds 1–8 measured 0.879–0.886, 0.132–0.137, |·| ≤ 0.007; the sampling error is ≈ 0.01).
+TEST(FrictionField, CorrelationLengthIsPatchSize) {
+  for (std::uint64_t seed : {1u, 5u}) {
+    const FrictionField field(0.2, kPatch, seed);
+    const double near = correlation_at(field, kPatch / 4.0);
+    const double one = correlation_at(field, kPatch);
+    const double far = correlation_at(field, 3.0 * kPatch);
+    EXPECT_NEAR(near, std::exp(-1.0 / 8.0), 0.04) << "seed " << seed;
+    EXPECT_NEAR(one, std::exp(-2.0), 0.04) << "seed " << seed;
+    EXPECT_LT(std::abs(far), 0.04) << "seed " << seed;
+  }
+}
+
+TEST(FrictionField, DeterministicPerSeed) {
+  const FrictionField a(0.2, kPatch, 11);
+  const FrictionField b(0.2, kPatch, 11);
+  const FrictionField c(0.2, kPatch, 12);
+  int differing = 0;
+  for (int i = 0; i < 100; ++i) {
+    const double x = 0.037 * i - 1.0;
+    const double y = 0.021 * i + 0.5;
+    EXPECT_EQ(a.factor(x, y), b.factor(x, y));
+    if (a.shape(x, y) != c.shape(x, y)) ++differing;
+  }
+  EXPECT_EQ(differing, 100);
+}
+
+TEST(FrictionField, FactorIsOnePlusAmplitudeTimesShapeAboveTheFloor) {
+  const FrictionField field(0.2, kPatch, 3);
+  EXPECT_DOUBLE_EQ(field.mu_variation(), 0.2);
+  for (int i = 0; i < 50; ++i) {
+    const double x = 0.05 * i;
+    const double y = -0.03 * i;
+    const double expected = 1.0 + 0.2 * field.shape(x, y);
+    if (expected > FrictionField::kMinFactor) {
+      EXPECT_DOUBLE_EQ(field.factor(x, y), expected);
+    }
+  }
+}
+
+// With a = 1 the raw 1 + f dips below 0.1 on ≈ 18 % of the area (f < −0.9); μ must not.
+TEST(FrictionField, FloorKeepsFrictionPositive) {
+  const FrictionField field(1.0, kPatch, 2);
+  int floored = 0;
+  for (int i = 0; i < 200; ++i) {
+    for (int j = 0; j < 200; ++j) {
+      const double factor = field.factor(0.01 * i, 0.01 * j);
+      EXPECT_GE(factor, FrictionField::kMinFactor);
+      if (factor == FrictionField::kMinFactor) ++floored;
+    }
+  }
+  EXPECT_GT(floored, 0);
+}
+
+TEST(FrictionField, ZeroVariationIsExactlyUniform) {
+  const FrictionField defaulted;
+  const FrictionField zero(0.0, 0.3, 99);
+  EXPECT_TRUE(defaulted.uniform());
+  EXPECT_TRUE(zero.uniform());
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(zero.factor(0.1 * i, -0.2 * i), 1.0);
+    EXPECT_EQ(zero.shape(0.1 * i, -0.2 * i), 0.0);
+    EXPECT_EQ(defaulted.factor(0.1 * i, -0.2 * i), 1.0);
+  }
+}
+
+TEST(FrictionField, InvalidParamsThrowNamingTheField) {
+  const auto expect_bad = [](double variation, double patch, const std::string& field) {
+    try {
+      FrictionField f(variation, patch, 1);
+      ADD_FAILURE() << "no exception for " << field << " (" << variation << ", " << patch << ")";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  expect_bad(-0.1, kPatch, "mu_variation");
+  expect_bad(1.5, kPatch, "mu_variation");
+  expect_bad(std::numeric_limits<double>::quiet_NaN(), kPatch, "mu_variation");
+  expect_bad(0.2, 0.0, "patch_size");
+  expect_bad(0.2, -1.0, "patch_size");
+  expect_bad(0.2, std::numeric_limits<double>::infinity(), "patch_size");
+}
+
+}  // namespace
+}  // namespace vfo

@@ -1,0 +1,218 @@
+"""Helpers of the LCM integration tests: run vfo-station, vfo-robot-sim, lcm-logger and
+lcm-logplayer as separate processes talking UDP multicast inside a private network namespace.
+
+``run_scenario(name, out_dir)`` re-executes this file under ``unshare -n`` (root); inside, the
+namespace's ``lo`` is brought up and 224.0.0.0/4 routed to it, so no packet can leave the host
+(the URL also has ttl=0). The scenario writes ``result.json`` into ``out_dir``. If the namespace
+cannot be created the call raises: these tests must fail loudly, never skip.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+URL = "udpm://239.255.76.67:7667?ttl=0"
+PERIOD = 1.0 / 64.0
+
+
+def program(name: str) -> str:
+    """Path of an installed program (``VFO_BIN_DIR`` first, then PATH)."""
+    bin_dir = os.environ.get("VFO_BIN_DIR")
+    if bin_dir and (Path(bin_dir) / name).is_file():
+        return str(Path(bin_dir) / name)
+    found = shutil.which(name)
+    if found is None:
+        raise RuntimeError(f"{name} is not on PATH (pip install . installs it)")
+    return found
+
+
+def lcm_tool(name: str) -> str:
+    """The lcm wheel's real binary (its PATH entry is a Python wrapper that does not forward
+    signals to the binary it starts)."""
+    import lcm
+
+    real = Path(lcm.__file__).resolve().parent.parent / "bin" / name
+    return str(real) if real.is_file() else program(name)
+
+
+def run_scenario(name: str, out_dir: Path, timeout: float = 60.0) -> dict[str, Any]:
+    """Runs scenario ``name`` in a fresh network namespace; returns its result.json."""
+    unshare = shutil.which("unshare")
+    if unshare is None:
+        raise RuntimeError("unshare (util-linux) is required for the LCM integration tests")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    proc = subprocess.run([unshare, "-n", sys.executable, __file__, name, str(out_dir)],
+                          capture_output=True, text=True, timeout=timeout, env=os.environ.copy())
+    (out_dir / "helper.log").write_text(proc.stdout + proc.stderr, encoding="utf-8")
+    if proc.returncode != 0:
+        raise RuntimeError(f"scenario {name} failed (rc {proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
+    return json.loads((out_dir / "result.json").read_text(encoding="utf-8"))
+
+
+# ---------------------------------------------------------------- inside the namespace
+
+
+def _setup_network() -> None:
+    subprocess.run(["ip", "link", "set", "lo", "up"], check=True)
+    subprocess.run(["ip", "route", "add", "224.0.0.0/4", "dev", "lo"], check=True)
+
+
+def _start(args: list[str], log: Path) -> subprocess.Popen:
+    return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=log.open("w"))
+
+
+def _stop(proc: subprocess.Popen, sig: int = signal.SIGINT, timeout: float = 5.0) -> int:
+    if proc.poll() is None:
+        proc.send_signal(sig)
+    return proc.wait(timeout=timeout)
+
+
+class Listener:
+    """Records every message of the vfo channels with its monotonic receive time."""
+
+    def __init__(self, channels: list[str]):
+        import lcm
+
+        self.lc = lcm.LCM(URL)
+        self.events: list[tuple[float, str, bytes]] = []
+        for ch in channels:
+            self.lc.subscribe(ch, self._on)
+
+    def _on(self, channel: str, data: bytes) -> None:
+        self.events.append((time.monotonic(), channel, data))
+
+    def spin(self, seconds: float) -> None:
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.lc.handle_timeout(max(1, int(1e3 * min(0.01, end - time.monotonic()))))
+
+    def spin_until(self, proc: subprocess.Popen, limit: float) -> None:
+        end = time.monotonic() + limit
+        while proc.poll() is None and time.monotonic() < end:
+            self.lc.handle_timeout(10)
+
+
+def _inject_bad_vision(lc: Any) -> int:
+    """Publishes malformed and foreign messages on the vision channel; returns how many."""
+    import vfo_lcm
+
+    hb = vfo_lcm.heartbeat_t()
+    hb.utime, hb.sequence = 1, 2
+    nan = vfo_lcm.vision_pose_t()
+    nan.utime, nan.sequence, nan.theta, nan.x, nan.y, nan.valid = 10**15, 0, math.nan, 0.0, 0.0, 1
+    bad = [b"", b"\x00" * 3, b"garbage that is not an LCM message", hb.encode(), nan.encode()[:-3],
+           nan.encode()]
+    for data in bad:
+        lc.publish("VISION_POSE", data)
+    return len(bad)
+
+
+def _scenario_loop(out: Path) -> dict[str, Any]:
+    """Station + lock-step robot for 1024 frames (16 s of the circle), recorded by lcm-logger;
+    bad messages are injected on the vision channel before the robot starts."""
+    import lcm
+
+    log = out / "run.lcmlog"
+    logger = _start([lcm_tool("lcm-logger"), "-q", "-l", URL, "-f", str(log)], out / "logger.err")
+    station = _start([program("vfo-station"), "--url", URL, "--latency-report", str(out / "station_latency.json")],
+                     out / "station.err")
+    time.sleep(0.5)
+    lc = lcm.LCM(URL)
+    injected = _inject_bad_vision(lc)
+    time.sleep(0.2)
+    sim = subprocess.run([program("vfo-robot-sim"), "--url", URL, "--lockstep", "--duration", "16",
+                          "--initial-offset", "0", "-0.1", "0.1", "-q",
+                          "--latency-report", str(out / "sim_latency.json")],
+                         capture_output=True, text=True, timeout=40)
+    time.sleep(0.3)
+    station_rc = _stop(station)
+    time.sleep(0.2)
+    _stop(logger)
+    return {"log": str(log), "injected": injected, "sim_rc": sim.returncode, "sim_err": sim.stderr[-2000:],
+            "station_rc": station_rc,
+            "station_latency": json.loads((out / "station_latency.json").read_text()),
+            "sim_latency": json.loads((out / "sim_latency.json").read_text())}
+
+
+def _scenario_fault(out: Path) -> dict[str, Any]:
+    """Real-time robot whose camera goes dark for 0.5 s at t = 1 s; bad vision messages are
+    injected during the run. The listener records commands and statuses."""
+    import vfo_lcm
+
+    station = _start([program("vfo-station"), "--url", URL, "-q"], out / "station.err")
+    listener = Listener(["VISION_POSE", "MTV3_WHEEL_CMD", "VFO_STATUS"])
+    listener.spin(0.4)
+    sim = _start([program("vfo-robot-sim"), "--url", URL, "--duration", "2.5", "--blackout", "1.0:0.5",
+                  "--initial-offset", "0", "-0.05", "0.05", "-q"], out / "sim.err")
+    listener.spin(0.5)
+    injected = _inject_bad_vision(listener.lc)
+    listener.spin_until(sim, 10.0)
+    listener.spin(0.2)
+    sim_rc = sim.wait(timeout=5)
+    # SIGTERM: the station must still send its stop command.
+    station.send_signal(signal.SIGTERM)
+    listener.spin(0.3)
+    station_rc = station.wait(timeout=5)
+
+    frames, commands, statuses = [], [], []
+    for t, ch, data in listener.events:
+        if ch == "VISION_POSE":
+            try:
+                f = vfo_lcm.vision_pose_t.decode(data)
+            except Exception:  # noqa: BLE001  (the injected garbage)
+                continue
+            if math.isfinite(f.theta):
+                frames.append({"t": t, "utime": f.utime, "sequence": f.sequence})
+        elif ch == "MTV3_WHEEL_CMD":
+            c = vfo_lcm.mtv3_wheel_cmd_t.decode(data)
+            commands.append({"t": t, "source": c.source, "frame_sequence": c.frame_sequence,
+                             "omega_left": c.omega_left, "omega_right": c.omega_right})
+        elif ch == "VFO_STATUS":
+            s = vfo_lcm.vfo_status_t.decode(data)
+            statuses.append({"t": t, "state": s.state, "decode_errors": s.decode_errors,
+                             "frames_rejected": s.frames_rejected, "recoveries": s.recoveries,
+                             "watchdog_trips": s.watchdog_trips, "frames_received": s.frames_received})
+    return {"injected": injected, "sim_rc": sim_rc, "station_rc": station_rc, "frames": frames,
+            "commands": commands, "statuses": statuses}
+
+
+def _scenario_logplayer(out: Path) -> dict[str, Any]:
+    """lcm-logplayer plays the vision frames and station commands of a recorded log (its path in
+    out/source.txt) at 4x speed into a live station that answers on other channels."""
+    import vfo_lcm
+
+    source = (out / "source.txt").read_text().strip()
+    station = _start([program("vfo-station"), "--url", URL, "-q", "--command-channel", "LIVE_CMD",
+                      "--status-channel", "LIVE_STATUS"], out / "station.err")
+    listener = Listener(["LIVE_CMD"])
+    listener.spin(0.4)
+    player = _start([lcm_tool("lcm-logplayer"), "-s", "4", "-l", URL, "-e", "^(VISION_POSE|VFO_COMMAND)$", source],
+                    out / "player.err")
+    listener.spin_until(player, 20.0)
+    listener.spin(0.3)
+    _stop(station)
+    live = {}
+    for _, _, data in listener.events:
+        c = vfo_lcm.mtv3_wheel_cmd_t.decode(data)
+        if c.frame_sequence >= 0:
+            live[f"{c.frame_sequence}:{c.utime}"] = [c.omega_left, c.omega_right]
+    return {"player_rc": player.returncode, "live": live}
+
+
+SCENARIOS = {"loop": _scenario_loop, "fault": _scenario_fault, "logplayer": _scenario_logplayer}
+
+
+if __name__ == "__main__":
+    name, out_dir = sys.argv[1], Path(sys.argv[2])
+    _setup_network()
+    result = SCENARIOS[name](out_dir)
+    (out_dir / "result.json").write_text(json.dumps(result), encoding="utf-8")

@@ -1,0 +1,126 @@
+"""vfo-station and vfo-robot-sim as real processes on real LCM (UDP multicast on a private
+network namespace's loopback; see lcm_netns.py). Needs root for ``unshare -n``: without it these
+tests fail, they do not skip."""
+
+from __future__ import annotations
+
+import json
+import statistics
+import sys
+from pathlib import Path
+
+import pytest
+
+import vfo_lcm
+from vfo_py import replay
+
+sys.path.insert(0, str(Path(__file__).parent))
+import lcm_netns  # noqa: E402
+
+TIMEOUT = 0.1  # the station's default vision timeout [s]
+FAULT_PERIOD = 1.0 / 20.0  # its default zero-command period in FAULT [s]
+
+
+@pytest.fixture(scope="module")
+def loop_run(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    out = tmp_path_factory.mktemp("loop")
+    result = lcm_netns.run_scenario("loop", out)
+    result["out"] = out
+    print(f"\nstation latency: {json.dumps(result['station_latency'])}\n"
+          f"round-trip latency: {json.dumps(result['sim_latency'])}")
+    return result
+
+
+def test_closed_loop_converges_on_the_paper_circle(loop_run: dict) -> None:
+    assert loop_run["sim_rc"] == 0, loop_run["sim_err"]
+    assert loop_run["station_rc"] == 0
+    r = replay.replay(log_path=loop_run["log"])
+    t, e = r.status["t"], r.status["error_norm"]
+    assert len(t) >= 1000  # 16 s at 64 Hz, every frame answered
+    first = e[t < 0.2]
+    last = e[t > t[-1] - 4.0]
+    assert first.max() > 0.1  # started 14 cm off the reference
+    assert statistics.fmean(last) < 0.03 and last.max() < 0.06
+    # Lock-step: every frame got its command, none timed out on the robot.
+    sim = loop_run["sim_latency"]
+    assert sim["frames"] == sim["commands"] == 1024 and sim["command_timeouts"] == 0
+
+
+def test_recorded_run_replays_bit_for_bit(loop_run: dict) -> None:
+    r = replay.replay(log_path=loop_run["log"])
+    print(r.summary())
+    assert r.compared >= 1000
+    assert r.max_abs_diff == 0.0 and r.mismatches == 0
+    assert r.missing_in_replay == 0 and r.missing_in_log == 0
+    assert r.exact
+
+
+def test_malformed_and_foreign_vision_messages_are_counted_and_ignored(loop_run: dict) -> None:
+    import lcm
+
+    log = lcm.EventLog(loop_run["log"], "r")
+    last = None
+    for ev in log:
+        if ev.channel == "VFO_STATUS":
+            last = vfo_lcm.vfo_status_t.decode(ev.data)
+    assert last is not None
+    injected = loop_run["injected"]  # 6: empty, short, text, foreign type, truncated, NaN frame
+    assert last.decode_errors == injected - 1 and last.frames_rejected == 1
+    assert last.frames_accepted == 1024 and last.frames_received == 1024 + injected
+
+
+def test_latency_over_1000_frames_is_small(loop_run: dict) -> None:
+    st, rt = loop_run["station_latency"], loop_run["sim_latency"]
+    assert st["count"] >= 1000 and rt["count"] >= 1000
+    assert st["p99_s"] < 0.005  # receive → published inside the station
+    assert rt["p99_s"] < 0.010  # frame published → its command received by the robot
+
+
+def test_vision_loss_gives_zero_commands_fault_and_recovery(tmp_path: Path) -> None:
+    res = lcm_netns.run_scenario("fault", tmp_path)
+    assert res["sim_rc"] == 0 and res["station_rc"] == 0
+    frames, commands, statuses = res["frames"], res["commands"], res["statuses"]
+    # The blackout: the largest gap between frames the station could see.
+    gaps = [(b["t"] - a["t"], a, b) for a, b in zip(frames, frames[1:])]
+    gap, before, after = max(gaps, key=lambda g: g[0])
+    assert 0.4 < gap < 0.7
+    wd = [c for c in commands if c["source"] == vfo_lcm.mtv3_wheel_cmd_t.SOURCE_WATCHDOG
+          and before["t"] < c["t"] < after["t"]]
+    assert wd, "no zero command during the blackout"
+    assert all(c["omega_left"] == 0.0 and c["omega_right"] == 0.0 for c in wd)
+    assert wd[0]["t"] - before["t"] < TIMEOUT + 0.02  # within its timeout (+ 5 ms polling)
+    # Published at a fixed rate while the fault lasts.
+    periods = [b["t"] - a["t"] for a, b in zip(wd, wd[1:])]
+    assert periods and abs(statistics.median(periods) - FAULT_PERIOD) < 0.01
+    faults = [s for s in statuses if before["t"] + TIMEOUT + 0.02 < s["t"] < after["t"]]
+    assert faults and all(s["state"] == vfo_lcm.vfo_status_t.STATE_FAULT for s in faults)
+    # Recovery: tracking commands again, RUNNING, one loop re-initialisation.
+    later = [c for c in commands if c["t"] > after["t"] + 0.05 and c["frame_sequence"] >= 0]
+    assert later and all(c["source"] == vfo_lcm.mtv3_wheel_cmd_t.SOURCE_TRACKING for c in later)
+    end = [s for s in statuses if s["t"] > after["t"] + 0.05 and s["state"] != vfo_lcm.vfo_status_t.STATE_IDLE]
+    assert end and end[0]["state"] == vfo_lcm.vfo_status_t.STATE_RUNNING
+    assert statuses[-1]["recoveries"] == 1 and statuses[-1]["watchdog_trips"] >= 1
+    # Garbage injected during the run was counted, never answered.
+    assert statuses[-1]["decode_errors"] == res["injected"] - 1
+    assert statuses[-1]["frames_rejected"] == 1
+    # SIGTERM: the last command is the stop command.
+    assert commands[-1]["source"] == vfo_lcm.mtv3_wheel_cmd_t.SOURCE_STOP
+    assert commands[-1]["omega_left"] == 0.0 == commands[-1]["omega_right"]
+
+
+def test_logplayer_into_a_live_station_reproduces_the_commands(loop_run: dict, tmp_path: Path) -> None:
+    (tmp_path / "source.txt").write_text(loop_run["log"])
+    res = lcm_netns.run_scenario("logplayer", tmp_path)
+    assert res["player_rc"] == 0
+    import lcm
+
+    recorded = {}
+    for ev in lcm.EventLog(loop_run["log"], "r"):
+        if ev.channel == "MTV3_WHEEL_CMD":
+            c = vfo_lcm.mtv3_wheel_cmd_t.decode(ev.data)
+            if c.frame_sequence >= 0:
+                recorded[f"{c.frame_sequence}:{c.utime}"] = [c.omega_left, c.omega_right]
+    live = res["live"]
+    assert len(live) >= 1000
+    assert set(live) == set(recorded)
+    assert max(max(abs(a - b) for a, b in zip(live[k], recorded[k])) for k in live) == 0.0

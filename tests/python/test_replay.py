@@ -1,0 +1,92 @@
+"""vfo_py.replay on synthetic LCM logs (no network): a log written by the station's own code
+replays exactly; a tampered command is found; a foreign file is refused."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import lcm
+import pytest
+
+import vfo_lcm
+from vfo_py import _core, replay
+
+PERIOD_US = 15625
+
+
+def _write_station_log(path: Path, *, n: int = 200, tamper: int | None = None) -> None:
+    """Simulates a station run: frames of a robot drifting off the circle, the station's answers
+    (StationCore, as vfo-station), a compensator switch and garbage, in one EventLog."""
+    core = _core.StationCore.from_config()
+    log = lcm.EventLog(str(path), "w", overwrite=True)
+    t = 0
+
+    def write(channel: str, data: bytes) -> None:
+        nonlocal t
+        t += 10
+        log.write_event(t, channel, data)
+
+    write("VISION_POSE", b"not a frame")
+    core.handle_vision(b"not a frame")
+    write("VFO_STATUS", core.status_bytes())
+    for k in range(n):
+        if k == n // 2:
+            sc = vfo_lcm.station_command_t()
+            sc.command = vfo_lcm.station_command_t.COMPENSATION_OFF
+            write("VFO_COMMAND", sc.encode())
+            core.handle_station_command(sc.encode())
+        f = vfo_lcm.vision_pose_t()
+        phi = 3.1 * k * PERIOD_US * 1e-6
+        f.utime, f.sequence, f.valid, f.quality = 10**15 + k * PERIOD_US, k, 1, 1.0
+        f.theta, f.x, f.y = phi + math.pi / 2, 0.28 * math.cos(phi), 0.28 * math.sin(phi)
+        if k % 50 == 7:
+            f.valid = 0  # a dropped frame: the loop predicts
+        write("VISION_POSE", f.encode())
+        if core.handle_vision(f.encode()):
+            cmd = vfo_lcm.mtv3_wheel_cmd_t.decode(core.command_bytes())
+            if k == tamper:
+                cmd.omega_left = math.nextafter(cmd.omega_left, math.inf)
+            write("MTV3_WHEEL_CMD", cmd.encode())
+        write("VFO_STATUS", core.status_bytes())
+    log.close()
+
+
+def test_replay_of_a_station_log_is_exact(tmp_path: Path) -> None:
+    path = tmp_path / "run.lcmlog"
+    _write_station_log(path)
+    r = replay.replay(log_path=path)
+    assert r.compared == 200 and r.frames == 201
+    assert r.max_abs_diff == 0.0 and r.mismatches == 0
+    assert r.missing_in_log == 0 and r.missing_in_replay == 0
+    assert r.exact and r.config_matches
+    assert len(r.status["t"]) == 200
+    assert replay.main([str(path)]) == 0
+
+
+def test_replay_finds_a_one_ulp_difference(tmp_path: Path) -> None:
+    path = tmp_path / "run.lcmlog"
+    _write_station_log(path, tamper=120)
+    r = replay.replay(log_path=path)
+    assert r.mismatches == 1 and not r.exact
+    assert 0.0 < r.max_abs_diff < 1e-12
+    assert replay.main([str(path)]) == 1
+
+
+def test_replay_writes_the_experiment_figures_and_table(tmp_path: Path) -> None:
+    path = tmp_path / "run.lcmlog"
+    _write_station_log(path)
+    assert replay.main([str(path), "--out", str(tmp_path / "fig")]) == 0
+    assert (tmp_path / "fig" / "summary.txt").is_file()
+    assert any(p.suffix == ".png" for p in (tmp_path / "fig").iterdir())
+
+
+def test_replay_refuses_a_log_without_station_status(tmp_path: Path) -> None:
+    path = tmp_path / "other.lcmlog"
+    log = lcm.EventLog(str(path), "w", overwrite=True)
+    log.write_event(1, "SOMETHING", b"abc")
+    log.close()
+    with pytest.raises(ValueError, match="not a vfo-station log"):
+        replay.replay(log_path=path)
+    with pytest.raises(FileNotFoundError):
+        replay.replay(log_path=tmp_path / "missing.lcmlog")

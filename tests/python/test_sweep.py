@@ -1,0 +1,94 @@
+"""vfo sweep: a tiny spec (2 seeds × 1 ground × 2 gains, 5 s runs) gives the cartesian table whose
+rows equal the single runs of vfo_py.experiment.run, in order, and CSV/printed output."""
+
+from __future__ import annotations
+
+import csv
+
+import pytest
+
+from vfo_py import cli, experiment, sweep
+
+SPEC = """
+[sweep]
+seeds = [4, 7]
+grounds = ["B"]
+base = "base.toml"
+settle = 0.5
+
+[sweep.grid]
+"experiment.duration" = [5.0]
+"controller.k1" = [1.5, 3.0]
+"""
+
+BASE = """
+[experiment]
+warmup = 2.0
+compensation_on = [[1.0, 3.5]]
+"""
+
+
+@pytest.fixture
+def spec_path(tmp_path):
+    (tmp_path / "base.toml").write_text(BASE, encoding="utf-8")
+    path = tmp_path / "sweep.toml"
+    path.write_text(SPEC, encoding="utf-8")
+    return path
+
+
+def _expected(seed: int, k1: float) -> dict:
+    trace = experiment.run(config=BASE, seed=seed, ground="B", overrides={"experiment.duration": 5.0, "controller.k1": k1})
+    return {**trace.on_off_summary(settle=0.5), **trace.skid_summary()}
+
+
+@pytest.mark.parametrize("executor", ["process", "thread"])
+def test_rows_are_the_cartesian_product_and_equal_single_runs(spec_path, executor):
+    rows = sweep.run_sweep(spec=spec_path, workers=2, progress=False, executor=executor)
+    assert [(r["run"], r["seed"], r["ground"], r["controller.k1"]) for r in rows] == [
+        (0, 4, "B", 1.5), (1, 4, "B", 3.0), (2, 7, "B", 1.5), (3, 7, "B", 3.0)
+    ]
+    for row in rows:
+        assert row["experiment.duration"] == 5.0
+        expected = _expected(row["seed"], row["controller.k1"])
+        for key in (*sweep.SUMMARY_KEYS, *sweep.SKID_KEYS):
+            assert row[key] == expected[key], key  # deterministic runs: bit-identical
+        # base.toml took effect: ON in [1, 3.5) s, OFF in [0, 1) (no switch at t = 0: the warm-up is
+        # OFF too) and in [3.5, 5); settle drops 0.5 s after each of the two switches.
+        assert row["n_on"] == (2.5 - 0.5) * 64 and row["n_off"] == (1.0 + 1.5 - 0.5) * 64
+        assert row["rms_on"] > 0.0 and row["mean_abs_lateral"] > 0.05  # ground B skids
+    # The gain matters: a different k1 gives a different error.
+    assert rows[0]["rms_off"] != rows[1]["rms_off"]
+
+
+def test_cli_writes_csv_and_prints_table(spec_path, tmp_path, capsys):
+    out = tmp_path / "summary.csv"
+    assert cli.main(["sweep", str(spec_path), "--workers", "2", "--out", str(out), "--no-progress"]) == 0
+    printed = capsys.readouterr().out
+    assert "controller.k1" in printed and "rms_on" in printed
+    assert len([line for line in printed.splitlines() if line.strip().startswith(("0 ", "1 ", "2 ", "3 "))]) == 4
+    with open(out, newline="", encoding="utf-8") as fh:
+        table = list(csv.DictReader(fh))
+    assert len(table) == 4
+    assert [float(r["controller.k1"]) for r in table] == [1.5, 3.0, 1.5, 3.0]
+    expected = _expected(7, 3.0)
+    assert float(table[3]["rms_on"]) == expected["rms_on"]  # floats round-trip exactly
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("[sweep]\nseeds = []\n", "sweep.seeds"),
+        ("[sweep]\ngrounds = 'A'\n", "sweep.grounds"),
+        ("[sweep]\ncolour = 1\n", "sweep.colour"),
+        ("[sweep.grid]\n'controller.k1' = 2.0\n", "controller.k1"),
+        ("[sweep]\nsettle = -1.0\n", "sweep.settle"),
+    ],
+)
+def test_bad_spec_is_rejected_with_its_key(text, message):
+    with pytest.raises(ValueError, match=message.replace(".", r"\.")):
+        sweep.load_spec(text + "\n")
+
+
+def test_bad_config_key_fails_before_any_run():
+    with pytest.raises(ValueError, match="controller.k9"):
+        sweep.run_sweep(spec={"sweep": {"seeds": [1], "grid": {"controller.k9": [1.0]}}}, progress=False)
