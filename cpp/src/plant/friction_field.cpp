@@ -37,16 +37,42 @@ FrictionField::FrictionField(double mu_variation, double patch_size, std::uint64
     const double quantile = (static_cast<double>(i) + 0.5) / kModes;
     const double radius = inv_length * std::sqrt(-2.0 * std::log(1.0 - quantile));
     const double direction = kTwoPi * uniform01(state);
-    modes_[i].kx = radius * std::cos(direction);
-    modes_[i].ky = radius * std::sin(direction);
-    modes_[i].phase = kTwoPi * uniform01(state);
+    kx_[i] = radius * std::cos(direction);
+    ky_[i] = radius * std::sin(direction);
+    phase_[i] = kTwoPi * uniform01(state);
   }
 }
 
+namespace {
+
+// cos(a) to ~1e-9 from + and × only: a is reduced to r ∈ [−π, π], then cos r = 1 − 2 sin²(r/2)
+// with sin by its Taylor series to degree 15 on [−π/2, π/2] (remainder < 1e-9). The field is
+// evaluated at three contacts in every RK4 step, and this inlined, branch-free form lets the
+// compiler vectorise the sum over modes, where std::cos made it cost most of the run time.
+inline double field_cos(double a) noexcept {
+  constexpr double kInvTwoPi = 0.15915494309189533577;
+  constexpr double kTwoPi = 6.28318530717958647693;
+  // Round to the nearest integer by adding and removing 1.5·2⁵² (exact for |a| < 2⁵⁰ rad under
+  // IEEE round-to-nearest): unlike std::floor it is plain arithmetic, so it vectorises.
+  constexpr double kRoundMagic = 6755399441055744.0;
+  const double turns = (a * kInvTwoPi + kRoundMagic) - kRoundMagic;
+  const double r = a - kTwoPi * turns;
+  const double h = 0.5 * r;
+  const double h2 = h * h;
+  const double sin_h =
+      h * (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880 +
+      h2 * (-1.0 / 39916800 + h2 * (1.0 / 6227020800 + h2 * (-1.0 / 1307674368000))))))));
+  return 1.0 - 2.0 * sin_h * sin_h;
+}
+
+}  // namespace
+
 double FrictionField::shape(double x, double y) const noexcept {
   if (amplitude_ == 0.0) return 0.0;
+  std::array<double, kModes> terms;
+  for (int i = 0; i < kModes; ++i) terms[i] = field_cos(kx_[i] * x + ky_[i] * y + phase_[i]);
   double sum = 0.0;
-  for (const Mode& m : modes_) sum += std::cos(m.kx * x + m.ky * y + m.phase);
+  for (double term : terms) sum += term;
   return std::sqrt(2.0 / kModes) * sum;
 }
 

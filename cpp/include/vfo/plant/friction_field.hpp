@@ -59,12 +59,11 @@ class FrictionField {
   bool uniform() const noexcept { return amplitude_ == 0.0; }
 
  private:
-  struct Mode {
-    double kx = 0.0;     // [rad/m]
-    double ky = 0.0;     // [rad/m]
-    double phase = 0.0;  // [rad]
-  };
-  std::array<Mode, kModes> modes_{};
+  // Mode wave vectors and phases, stored as separate arrays so that the per-mode cosines are
+  // independent lanes the compiler can vectorise.
+  std::array<double, kModes> kx_{};     // [rad/m]
+  std::array<double, kModes> ky_{};     // [rad/m]
+  std::array<double, kModes> phase_{};  // [rad]
   double amplitude_ = 0.0;  // a [-]
 };
 
