@@ -15,9 +15,11 @@ namespace {
 constexpr double kStillSpeed = 1e-3;  // [m/s]
 
 // Bound on (eigenvalue estimate) × h. The estimate of set_ground() is 2–4× the true fastest
-// |λ| (checked with a numerical Jacobian on all presets), so the true |λ| h stays ≈ 0.5–1, where
-// RK4 (stable to 2.78) is still accurate for these damped contact modes.
-constexpr double kStepTimesRate = 2.0;
+// |λ| (checked with a numerical Jacobian on all presets: |λ| ≈ 800 1/s on A–C), so A–C run at the
+// 1 kHz base step with true |λ| h ≈ 0.8, where RK4 (stable to 2.78) still damps these contact
+// modes to within 0.5 % (R(−0.8) = 0.452 against e^−0.8 = 0.449). Halving or thirding the step
+// changes the closed-loop figures of the calibration test in the fourth digit only.
+constexpr double kStepTimesRate = 4.5;
 
 void validate(const Mtv3Params& p) {
   require_positive("Mtv3Params.mass", p.mass);
@@ -63,7 +65,10 @@ Eigen::Vector2d creep_force(const Eigen::Vector2d& slip, double max_force, doubl
   const Eigen::Vector2d scaled(slip.x() / creep_x, slip.y() / creep_y);
   const double n = scaled.norm();
   // tanh(n)/n → 1 − n²/3 near 0; the series avoids 0/0 and is exact to double precision there.
-  const double gain = n < 1e-4 ? 1.0 - n * n / 3.0 : std::tanh(n) / n;
+  // Above it, tanh n = (1 − e^{−2n})/(1 + e^{−2n}): one exp, cheaper than std::tanh here.
+  if (n < 1e-4) return -max_force * (1.0 - n * n / 3.0) * scaled;
+  const double t = std::exp(-2.0 * n);
+  const double gain = (1.0 - t) / ((1.0 + t) * n);
   return -max_force * gain * scaled;
 }
 
