@@ -83,10 +83,15 @@ def _cpp(cpp_bench: Path, quick: bool) -> tuple[dict[str, dict[str, float]], dic
                 continue
             name, kind = b["run_name"], b["aggregate_name"]
         entry = out.setdefault(name, {})
+        if kind == "cv":  # relative spread of the repetitions [-]
+            entry["cv"] = b["real_time"]
+            continue
         entry[f"{kind}_ns"] = b["real_time"] * scale[b["time_unit"]]
-        for counter in ("substeps", "frames"):
-            if counter in b:
-                entry[counter] = b[counter]
+        if kind == "median":  # counters of the stddev/cv aggregates are spreads, not values
+            entry["cpu_median_ns"] = b["cpu_time"] * scale[b["time_unit"]]
+            for counter in ("substeps", "frames"):
+                if counter in b:
+                    entry[counter] = b[counter]
     return out, data.get("context", {})
 
 
@@ -139,15 +144,13 @@ def _markdown(machine: dict[str, Any], cpp: dict[str, dict[str, float]], py: dic
             lines.append(f"| {t['figure']} | {t['measured']} | {t['target']} | {'yes' if t['met'] else '**no**'} |")
     derived = targets[-1]["derived"]
     lines += ["", f"NumPy loop vs C++ loop commands: max |Δ| = {derived['numpy_max_abs_diff']:.2e} (≤ 1e-9: {derived['numpy_agrees_1e-9']}).",
-              "", "## C++ (Google Benchmark, `vfo_bench`)", "", "| benchmark | median | min..max of repetitions | notes |", "|---|---|---|---|"]
+              "", "## C++ (Google Benchmark, `vfo_bench`)", "", "| benchmark | median (wall) | median (CPU) | cv of repetitions | notes |", "|---|---|---|---|---|"]
     for name, e in cpp.items():
-        ns = e["median_ns"]
-        value = f"{ns / 1e6:.2f} ms" if ns > 1e6 else (f"{ns / 1e3:.2f} µs" if ns > 1e4 else f"{ns:.1f} ns")
-        spread = ""
-        if "min_ns" in e and "max_ns" in e:
-            spread = f"{e['min_ns'] / ns:.2f}..{e['max_ns'] / ns:.2f} × median"
+        show = lambda ns: f"{ns / 1e6:.2f} ms" if ns > 1e6 else (f"{ns / 1e3:.2f} µs" if ns > 1e4 else f"{ns:.1f} ns")  # noqa: E731
+        cpu = show(e["cpu_median_ns"]) if "cpu_median_ns" in e else ""
+        spread = f"{e['cv'] * 100:.1f} %" if "cv" in e else ""
         notes = ", ".join(f"{k} {v:g}" for k, v in e.items() if k in ("substeps", "frames"))
-        lines.append(f"| {name} | {value} | {spread} | {notes} |")
+        lines.append(f"| {name} | {show(e['median_ns'])} | {cpu} | {spread} | {notes} |")
     lines += ["", "## Python", "", "| benchmark | figure | value |", "|---|---|---|"]
     for bench, res in py.items():
         for key, value in res.items():

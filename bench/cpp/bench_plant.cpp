@@ -9,9 +9,10 @@
 namespace vfo::bench {
 namespace {
 
+// mu_variation < 0: the preset's own friction field (A–C are non-uniform); >= 0 replaces it.
 void plant_step(benchmark::State& state, const char* ground, double mu_variation) {
   GroundParams g = ground_preset(ground);
-  g.mu_variation = mu_variation;
+  if (mu_variation >= 0.0) g.mu_variation = mu_variation;
   Mtv3Plant plant(paper_config().experiment.robot, g);
   const double r = 0.02, half_b = 0.033, v = 0.93, w = 3.1;
   plant.reset(Eigen::Vector3d::Zero(), v, w);
@@ -24,10 +25,10 @@ void plant_step(benchmark::State& state, const char* ground, double mu_variation
   state.counters["substeps"] = 1e-3 / plant.integration_step();
 }
 
-BENCHMARK_CAPTURE(plant_step, A, "A", 0.0)->Name("BM_Mtv3Plant_advance_1ms/A");
-BENCHMARK_CAPTURE(plant_step, B, "B", 0.0)->Name("BM_Mtv3Plant_advance_1ms/B");
-BENCHMARK_CAPTURE(plant_step, C, "C", 0.0)->Name("BM_Mtv3Plant_advance_1ms/C");
-BENCHMARK_CAPTURE(plant_step, A_field, "A", 0.2)->Name("BM_Mtv3Plant_advance_1ms/A_mu_variation_0.2");
+BENCHMARK_CAPTURE(plant_step, A, "A", -1.0)->Name("BM_Mtv3Plant_advance_1ms/A");
+BENCHMARK_CAPTURE(plant_step, B, "B", -1.0)->Name("BM_Mtv3Plant_advance_1ms/B");
+BENCHMARK_CAPTURE(plant_step, C, "C", -1.0)->Name("BM_Mtv3Plant_advance_1ms/C");
+BENCHMARK_CAPTURE(plant_step, A_uniform, "A", 0.0)->Name("BM_Mtv3Plant_advance_1ms/A_uniform");
 
 }  // namespace
 }  // namespace vfo::bench
