@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
   CLI::App app{"vfo-robot-sim: simulated MTv3 robot and 64 Hz vision system on LCM"};
   std::string config_path, url, vision, command, wheel_state, ground, latency_report;
   bool lockstep = false, quiet = false;
-  double duration = 0.0, command_timeout_ms = 100.0, lockstep_wait_ms = 1000.0;
+  double duration = 0.0, command_timeout_ms = 100.0, lockstep_wait_ms = 1000.0, speed = 1.0;
   std::vector<double> offset;
   std::vector<std::string> blackouts;
   std::int64_t seed = -1, start_utime = -1;
@@ -119,6 +119,9 @@ int main(int argc, char** argv) {
       ->expected(3);
   app.add_option("--duration", duration, "simulated time to run [s]; 0 = until SIGINT/SIGTERM");
   app.add_flag("--lockstep", lockstep, "wait for the command answering each frame, as fast as possible");
+  app.add_option("--speed", speed,
+                 "frames at speed × 64 Hz of wall time (real time: > 0; lock-step: 0 = unpaced)")
+      ->capture_default_str();
   app.add_option("--lockstep-wait-ms", lockstep_wait_ms, "lock-step: longest wait for a command [ms]")
       ->capture_default_str();
   app.add_option("--command-timeout-ms", command_timeout_ms,
@@ -142,6 +145,9 @@ int main(int argc, char** argv) {
     if (!ground.empty()) ex.ground = vfo::ground_preset(ground);
     ex.sensor.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : config.seed;
     if (!(command_timeout_ms > 0.0)) throw std::invalid_argument("--command-timeout-ms must be > 0");
+    if (!(speed >= 0.0) || (!lockstep && speed == 0.0)) {
+      throw std::invalid_argument("--speed must be > 0 (≥ 0 with --lockstep), got " + std::to_string(speed));
+    }
     std::vector<std::pair<double, double>> dark;
     for (const auto& b : blackouts) dark.push_back(parse_blackout(b));
 
@@ -232,8 +238,14 @@ int main(int argc, char** argv) {
           robot.watchdog_stopped = true;
           plant.set_wheel_command(0.0, 0.0);
         }
+        if (speed > 0.0) {
+          // Paced lock-step: bursts of thousands of messages a second overflow the UDP receive
+          // buffers of other listeners (lcm-logger) and they lose messages.
+          next_tick += period / speed;
+          sleep_until(next_tick);
+        }
       } else {
-        next_tick += period;
+        next_tick += period / speed;
         for (;;) {
           const double now = vfo::monotonic_seconds();
           if (now - robot.last_command > robot.command_timeout && !robot.watchdog_stopped) {

@@ -23,6 +23,7 @@ from vfo_py._core import (  # noqa: F401  (names scripts and tests rely on)
     SkidSlip,
     SkidSlipEstimator,
     SkidSlipEstimatorParams,
+    StationCore,
     TrackingLoop,
     TrackingLoopParams,
     VfoController,

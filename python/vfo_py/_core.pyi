@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'Mtv3Params', 'Mtv3Plant', 'PI', 'PoseFilter', 'PoseFilterParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'atan2c', 'compensation_at', 'default_experiment_config', 'ground_preset', 'load_experiment_config_file', 'make_trajectory', 'parse_experiment_config', 'run_experiment', 'validate_config', 'wrap_angle']
+__all__: list[str] = ['AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'Mtv3Params', 'Mtv3Plant', 'PI', 'PoseFilter', 'PoseFilterParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'StationCore', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'atan2c', 'compensation_at', 'default_experiment_config', 'ground_preset', 'load_experiment_config_file', 'make_trajectory', 'parse_experiment_config', 'run_experiment', 'validate_config', 'wrap_angle']
 class AngleUnwrapper:
     """
     Makes a stream of wrapped angles continuous.
@@ -759,9 +759,10 @@ class SkidSlipEstimate:
     """
     Estimate (29)-(33) and its local frame.
     """
-    _fields: typing.ClassVar[tuple] = ('slip', 'v_s_local', 'du2_filtered')
+    _fields: typing.ClassVar[tuple] = ('slip', 'v_s_local', 'raw', 'v_s_local_raw', 'du2_filtered')
+    raw: SkidSlip
     slip: SkidSlip
-    def __init__(self, *, slip: typing.Any = ..., v_s_local: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"] = ..., du2_filtered: float = ...) -> None:
+    def __init__(self, *, slip: typing.Any = ..., v_s_local: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"] = ..., raw: typing.Any = ..., v_s_local_raw: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"] = ..., du2_filtered: float = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -776,6 +777,12 @@ class SkidSlipEstimate:
         ...
     @v_s_local.setter
     def v_s_local(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def v_s_local_raw(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @v_s_local_raw.setter
+    def v_s_local_raw(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class SkidSlipEstimator:
     """
@@ -851,9 +858,9 @@ class GroundParams:
     """
     Wheel-ground friction (regularised Coulomb).
     """
-    _fields: typing.ClassVar[tuple] = ('name', 'mu', 'creep_longitudinal', 'creep_lateral', 'support_mu', 'support_creep')
+    _fields: typing.ClassVar[tuple] = ('name', 'mu', 'creep_longitudinal', 'creep_lateral', 'support_mu', 'support_creep', 'mu_variation', 'patch_size', 'field_seed')
     name: str
-    def __init__(self, *, name: typing.Any = ..., mu: float = ..., creep_longitudinal: float = ..., creep_lateral: float = ..., support_mu: float = ..., support_creep: float = ...) -> None:
+    def __init__(self, *, name: typing.Any = ..., mu: float = ..., creep_longitudinal: float = ..., creep_lateral: float = ..., support_mu: float = ..., support_creep: float = ..., mu_variation: float = ..., patch_size: float = ..., field_seed: int = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -874,10 +881,34 @@ class GroundParams:
     def creep_longitudinal(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def field_seed(self) -> int:
+        """
+        seed of the friction field
+        """
+    @field_seed.setter
+    def field_seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def mu(self) -> float:
         ...
     @mu.setter
     def mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mu_variation(self) -> float:
+        """
+        [-] relative RMS of the friction field
+        """
+    @mu_variation.setter
+    def mu_variation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def patch_size(self) -> float:
+        """
+        [m] friction patch size
+        """
+    @patch_size.setter
+    def patch_size(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def support_creep(self) -> float:
@@ -1473,6 +1504,47 @@ class ExperimentConfig:
         ...
     @seed.setter
     def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class StationCore:
+    """
+    vfo-station's logic without transport: bytes of vfo_lcm messages in, wheel command and status out.
+    """
+    @staticmethod
+    def from_config(config_path: str = '', watchdog_timeout: typing.SupportsFloat | typing.SupportsIndex = -1.0, autostart: bool = True) -> StationCore:
+        """
+        The station vfo-station builds from the TOML at config_path ('' = defaults); watchdog_timeout <= 0 takes [lcm] watchdog_timeout.
+        """
+    def __init__(self, trajectory: Trajectory, loop_params: TrackingLoopParams = ..., watchdog_timeout: typing.SupportsFloat | typing.SupportsIndex = 0.1, autostart: bool = True, config_hash: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    def check_watchdog(self, now: typing.SupportsFloat | typing.SupportsIndex) -> bool:
+        ...
+    def command_bytes(self) -> bytes:
+        """
+        The last wheel command, encoded (vfo_lcm.mtv3_wheel_cmd_t).
+        """
+    def handle_station_command(self, data: bytes, now: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> bool:
+        ...
+    def handle_vision(self, data: bytes, now: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> bool:
+        """
+        Bytes of one vision message -> True if a new wheel command is to be published.
+        """
+    def status_bytes(self) -> bytes:
+        """
+        The status, encoded (vfo_lcm.vfo_status_t).
+        """
+    @property
+    def command(self) -> tuple[float, float, int, int]:
+        """
+        (omega_left, omega_right, frame_sequence, source) of the last command.
+        """
+    @property
+    def config_hash(self) -> int:
+        ...
+    @property
+    def state(self) -> int:
+        ...
+    @property
+    def watchdog_timeout(self) -> float:
         ...
 def atan2c(y: typing.SupportsFloat | typing.SupportsIndex, x: typing.SupportsFloat | typing.SupportsIndex, previous: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """

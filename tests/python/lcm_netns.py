@@ -21,6 +21,9 @@ from pathlib import Path
 from typing import Any
 
 URL = "udpm://239.255.76.67:7667?ttl=0"
+# Receivers ask for a 4 MB socket buffer: on a loaded CI machine a descheduled lcm-logger would
+# otherwise lose datagrams (the default is ~200 kB, a fraction of a second of traffic).
+URL_RX = URL + "&recv_buf_size=4194304"
 PERIOD = 1.0 / 64.0
 
 
@@ -66,8 +69,12 @@ def _setup_network() -> None:
     subprocess.run(["ip", "route", "add", "224.0.0.0/4", "dev", "lo"], check=True)
 
 
-def _start(args: list[str], log: Path) -> subprocess.Popen:
-    return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=log.open("w"))
+def _start(args: list[str], log: Path, *, priority: bool = False) -> subprocess.Popen:
+    """Starts a program; `priority` raises its scheduling priority (nice −10, root) so that a
+    loaded machine does not deschedule it long enough for LCM's 30-message subscription queue
+    (lcm-logger cannot change it) to overflow."""
+    return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=log.open("w"),
+                            preexec_fn=(lambda: os.nice(-10)) if priority else None)
 
 
 def _stop(proc: subprocess.Popen, sig: int = signal.SIGINT, timeout: float = 5.0) -> int:
@@ -82,7 +89,7 @@ class Listener:
     def __init__(self, channels: list[str]):
         import lcm
 
-        self.lc = lcm.LCM(URL)
+        self.lc = lcm.LCM(URL_RX)
         self.events: list[tuple[float, str, bytes]] = []
         for ch in channels:
             self.lc.subscribe(ch, self._on)
@@ -117,19 +124,21 @@ def _inject_bad_vision(lc: Any) -> int:
 
 
 def _scenario_loop(out: Path) -> dict[str, Any]:
-    """Station + lock-step robot for 1024 frames (16 s of the circle), recorded by lcm-logger;
+    """Station + lock-step robot paced at 2x real time for 1024 frames (16 s of the circle, 8 s of
+    wall time), recorded by lcm-logger;
     bad messages are injected on the vision channel before the robot starts."""
     import lcm
 
     log = out / "run.lcmlog"
-    logger = _start([lcm_tool("lcm-logger"), "-q", "-l", URL, "-f", str(log)], out / "logger.err")
-    station = _start([program("vfo-station"), "--url", URL, "--latency-report", str(out / "station_latency.json")],
+    logger = _start([lcm_tool("lcm-logger"), "-q", "-l", URL_RX, "-f", str(log)], out / "logger.err",
+                    priority=True)
+    station = _start([program("vfo-station"), "--url", URL_RX, "--latency-report", str(out / "station_latency.json")],
                      out / "station.err")
     time.sleep(0.5)
     lc = lcm.LCM(URL)
     injected = _inject_bad_vision(lc)
     time.sleep(0.2)
-    sim = subprocess.run([program("vfo-robot-sim"), "--url", URL, "--lockstep", "--duration", "16",
+    sim = subprocess.run([program("vfo-robot-sim"), "--url", URL, "--lockstep", "--speed", "2", "--duration", "16",
                           "--initial-offset", "0", "-0.1", "0.1", "-q",
                           "--latency-report", str(out / "sim_latency.json")],
                          capture_output=True, text=True, timeout=40)
@@ -148,7 +157,7 @@ def _scenario_fault(out: Path) -> dict[str, Any]:
     injected during the run. The listener records commands and statuses."""
     import vfo_lcm
 
-    station = _start([program("vfo-station"), "--url", URL, "-q"], out / "station.err")
+    station = _start([program("vfo-station"), "--url", URL_RX, "-q"], out / "station.err")
     listener = Listener(["VISION_POSE", "MTV3_WHEEL_CMD", "VFO_STATUS"])
     listener.spin(0.4)
     sim = _start([program("vfo-robot-sim"), "--url", URL, "--duration", "2.5", "--blackout", "1.0:0.5",
@@ -187,15 +196,15 @@ def _scenario_fault(out: Path) -> dict[str, Any]:
 
 def _scenario_logplayer(out: Path) -> dict[str, Any]:
     """lcm-logplayer plays the vision frames and station commands of a recorded log (its path in
-    out/source.txt) at 4x speed into a live station that answers on other channels."""
+    out/source.txt) at 2x the recorded speed (4x real time) into a live station that answers on other channels."""
     import vfo_lcm
 
     source = (out / "source.txt").read_text().strip()
-    station = _start([program("vfo-station"), "--url", URL, "-q", "--command-channel", "LIVE_CMD",
+    station = _start([program("vfo-station"), "--url", URL_RX, "-q", "--command-channel", "LIVE_CMD",
                       "--status-channel", "LIVE_STATUS"], out / "station.err")
     listener = Listener(["LIVE_CMD"])
     listener.spin(0.4)
-    player = _start([lcm_tool("lcm-logplayer"), "-s", "4", "-l", URL, "-e", "^(VISION_POSE|VFO_COMMAND)$", source],
+    player = _start([lcm_tool("lcm-logplayer"), "-s", "2", "-l", URL, "-e", "^(VISION_POSE|VFO_COMMAND)$", source],
                     out / "player.err")
     listener.spin_until(player, 20.0)
     listener.spin(0.3)
@@ -215,4 +224,7 @@ if __name__ == "__main__":
     name, out_dir = sys.argv[1], Path(sys.argv[2])
     _setup_network()
     result = SCENARIOS[name](out_dir)
+    # Kernel UDP counters of the namespace (RcvbufErrors > 0: a receiver's socket buffer overflowed).
+    lines = [ln.split() for ln in Path("/proc/net/snmp").read_text().splitlines() if ln.startswith("Udp:")]
+    result["udp_counters"] = dict(zip(lines[0][1:], map(int, lines[1][1:])))
     (out_dir / "result.json").write_text(json.dumps(result), encoding="utf-8")

@@ -61,8 +61,13 @@ StationDriver::StationDriver(StationCore& core, const StationDriverOptions& opti
   lcm_ = lcm_create(c.url.c_str());
   if (lcm_ == nullptr) throw std::runtime_error("LCM: cannot open URL '" + c.url + "'");
   latencies_.reserve(options.latency_capacity);
-  lcm_subscribe(lcm_, c.vision_channel.c_str(), &StationDriver::on_vision, this);
-  lcm_subscribe(lcm_, c.station_command_channel.c_str(), &StationDriver::on_station_command, this);
+  // LCM drops the oldest queued messages of a subscription beyond its capacity (default 30);
+  // every frame must reach the loop for the run to be a pure function of the frame sequence.
+  lcm_subscription_set_queue_capacity(
+      lcm_subscribe(lcm_, c.vision_channel.c_str(), &StationDriver::on_vision, this), 4096);
+  lcm_subscription_set_queue_capacity(
+      lcm_subscribe(lcm_, c.station_command_channel.c_str(), &StationDriver::on_station_command, this),
+      256);
 }
 
 StationDriver::~StationDriver() {
