@@ -10,8 +10,10 @@ void bind_control(py::module_& m) {
   StructBinder<SkidSlip>(m, "SkidSlip", "Skid-slip velocity and acceleration, global frame.")
       .field("omega_s", &SkidSlip::omega_s, "[rad/s]")
       .field("v_s", &SkidSlip::v_s, "[v_sx, v_sy] [m/s]")
-      .field("dv_s", &SkidSlip::dv_s, "time derivative of v_s [m/s^2]")
-      .done();
+      .field("dv_s", &SkidSlip::dv_s, "part of dv_s/dt free of u2 [m/s^2]")
+      .field("dv_s_du2", &SkidSlip::dv_s_du2, "coefficient of u2 in dv_s/dt [1/s]")
+      .done()
+      .def("acceleration", &SkidSlip::acceleration, py::arg("u2"), "dv_s/dt = dv_s + u2 dv_s_du2");
 
   StructBinder<VfoParams>(m, "VfoParams", "VFO gains (paper: k1=2, kp=1).")
       .field("k1", &VfoParams::k1, "orienting gain > 0 [1/s]")

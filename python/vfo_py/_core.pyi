@@ -332,18 +332,30 @@ class SkidSlip:
     """
     Skid-slip velocity and acceleration, global frame.
     """
-    _fields: typing.ClassVar[tuple] = ('omega_s', 'v_s', 'dv_s')
-    def __init__(self, *, omega_s: float = ..., v_s: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"] = ..., dv_s: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"] = ...) -> None:
+    _fields: typing.ClassVar[tuple] = ('omega_s', 'v_s', 'dv_s', 'dv_s_du2')
+    def __init__(self, *, omega_s: float = ..., v_s: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"] = ..., dv_s: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"] = ..., dv_s_du2: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"] = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
+    def acceleration(self, u2: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        dv_s/dt = dv_s + u2 dv_s_du2
+        """
     @property
     def dv_s(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        time derivative of v_s [m/s^2]
+        part of dv_s/dt free of u2 [m/s^2]
         """
     @dv_s.setter
     def dv_s(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def dv_s_du2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        coefficient of u2 in dv_s/dt [1/s]
+        """
+    @dv_s_du2.setter
+    def dv_s_du2(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def omega_s(self) -> float:

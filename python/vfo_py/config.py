@@ -36,6 +36,7 @@ _SECTIONS: dict[str, Callable[[Any], Any]] = {
 }
 _LOOP_KEYS = ("use_filtered_pose", "compensation")
 _TRAJECTORY_TYPES = ("circle", "line", "sinusoid", "lemniscate")
+_GROUND_PRESETS = ("A", "B", "C", "adhesive")
 _NOT_CONFIGURABLE = {"sensor": {"seed"}, "ground": {"name"}}
 
 
@@ -52,6 +53,12 @@ def _set_field(obj: Any, key: str, value: Any, path: str) -> None:
     elif isinstance(current, int):
         if isinstance(value, bool) or not isinstance(value, int):
             raise _bad(path, "expected an integer")
+        # The same ranges as the C++ reader: seeds are unsigned 64-bit, other integers small.
+        if key.endswith("seed"):
+            if not 0 <= value < 2**63:
+                raise _bad(path, "expected a non-negative integer")
+        elif not -1_000_000_000 <= value <= 1_000_000_000:
+            raise _bad(path, "integer out of range")
     elif isinstance(current, float):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise _bad(path, "expected a number")
@@ -63,8 +70,7 @@ def _set_field(obj: Any, key: str, value: Any, path: str) -> None:
 
 
 def _fill(obj: Any, table: Mapping[str, Any], section: str, allowed: tuple[str, ...] | None = None) -> None:
-    if not isinstance(table, Mapping):
-        raise _bad(section, "expected a table")
+    _require_table(table, section)
     fields = allowed if allowed is not None else tuple(type(obj)._fields)
     skip = _NOT_CONFIGURABLE.get(section, set())
     for key, value in table.items():
@@ -74,12 +80,19 @@ def _fill(obj: Any, table: Mapping[str, Any], section: str, allowed: tuple[str, 
         _set_field(obj, key, value, path)
 
 
+def _require_table(table: Any, section: str) -> Mapping[str, Any]:
+    if not isinstance(table, Mapping):
+        raise _bad(section, "expected a table")
+    return table
+
+
 def _fill_experiment(config: Any, table: Mapping[str, Any]) -> None:
+    _require_table(table, "experiment")
     schedule = config.experiment.schedule
     for key, value in table.items():
         path = f"experiment.{key}"
         if key == "seed":
-            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < 2**63:
                 raise _bad(path, "expected a non-negative integer")
             config.seed = value
         elif key == "compensation_on":
@@ -103,6 +116,7 @@ def _is_number(x: Any) -> bool:
 
 
 def _fill_trajectory(config: Any, table: Mapping[str, Any]) -> None:
+    _require_table(table, "trajectory")
     kind = table.get("type", config.trajectory.type)
     if kind not in _TRAJECTORY_TYPES:
         raise _bad("trajectory.type", f"unknown trajectory '{kind}' (expected circle, line, sinusoid or lemniscate)")
@@ -112,7 +126,10 @@ def _fill_trajectory(config: Any, table: Mapping[str, Any]) -> None:
 
 
 def _fill_ground(config: Any, table: Mapping[str, Any]) -> None:
+    _require_table(table, "ground")
     preset = table.get("preset", config.experiment.ground.name)
+    if not isinstance(preset, str):
+        raise _bad("ground.preset", "expected a string")
     try:
         ground = _core.ground_preset(preset)
     except ValueError as err:
@@ -207,7 +224,10 @@ def to_dict(config: Any) -> dict[str, Any]:
     s = c.experiment.schedule
     kind = c.trajectory.type
     g = c.experiment.ground
+    # A ground built by hand is written as preset A with every field given explicitly.
     preset_name = g.name.split("+", 1)[0]
+    if preset_name not in _GROUND_PRESETS:
+        preset_name = "A"
     out: dict[str, Any] = {
         "experiment": {
             "seed": int(c.seed),

@@ -77,6 +77,12 @@ vision_channel = "CAM"
         ("[sensor]\nlatency_frames = 1.5\n", "sensor.latency_frames"),
         ("[experiment]\ncompensation_on = [1.0, 2.0]\n", "experiment.compensation_on"),
         ("[filter.speed]\nsigma_y = 0.1\n", "filter.speed"),
+        ("experiment = 1\n", "experiment"),
+        ("trajectory = 1\n", "trajectory"),
+        ("ground = 1\n", "ground"),
+        ("[ground]\npreset = 1\n", "ground.preset"),
+        ("[sensor]\nlatency_frames = 3000000000\n", "sensor.latency_frames"),
+        ("[ground]\nfield_seed = -1\n", "ground.field_seed"),
     ],
 )
 def test_bad_keys_are_named_by_both_readers(text, key):
@@ -108,6 +114,16 @@ def test_syntax_error_is_a_value_error():
         config.loads("[controller\nk1 = 2")
     with pytest.raises(ValueError, match="TOML"):
         vfo_py._core.parse_experiment_config("[controller\nk1 = 2")
+
+
+def test_hand_built_ground_round_trips():
+    c = config.paper()
+    ground = vfo_py.GroundParams(mu=0.7, creep_lateral=0.2)
+    c.experiment.ground = ground
+    again = config.loads(config.dumps(c))
+    assert again.experiment.ground.mu == 0.7
+    assert again.experiment.ground.creep_lateral == 0.2
+    assert again.experiment.ground.mu_variation == ground.mu_variation
 
 
 def test_set_value_overrides_by_key():

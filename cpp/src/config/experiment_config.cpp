@@ -9,6 +9,7 @@
 
 #include "config_fields.hpp"
 #include "vfo/control/vfo_controller.hpp"
+#include "vfo/util/validate.hpp"
 
 namespace vfo {
 namespace {
@@ -102,7 +103,6 @@ class Section {
     if (n && !n->is_table()) bad_key(key_path(key), "expected a table");
     return n ? n->as_table() : nullptr;
   }
-  bool has(const char* key) const { return table_ && table_->contains(key); }
 
   /// @throws std::invalid_argument naming the first key that no field consumed.
   void finish() const {
@@ -253,10 +253,7 @@ void validate(const ExperimentConfig& config) {
   TrackingLoop(make_trajectory(config.trajectory), p.loop);
   Mtv3Plant(p.robot, p.ground);
   VisionSensor{p.sensor};
-  if (!(config.lcm.watchdog_timeout > 0.0)) {
-    throw std::invalid_argument("LcmConfig.watchdog_timeout must be > 0, got " +
-                                std::to_string(config.lcm.watchdog_timeout));
-  }
+  require_positive("LcmConfig.watchdog_timeout", config.lcm.watchdog_timeout);
   validate_schedule(p.schedule);
 }
 

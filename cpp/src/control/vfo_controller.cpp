@@ -29,7 +29,7 @@ VfoOutput VfoController::compute(const ReferenceSample& ref, const Eigen::Vector
   out.H = params_.kp * e_pos + ref.velocity() - slip.v_s;
   out.u2 = out.H.dot(g2);
   const Eigen::Vector2d de_pos = ref.velocity() - (g2 * out.u2 + slip.v_s);
-  out.dH = params_.kp * de_pos + ref.acceleration() - slip.dv_s;
+  out.dH = params_.kp * de_pos + ref.acceleration() - slip.acceleration(out.u2);
 
   const double sigma = ref.u2 < 0.0 ? -1.0 : 1.0;  // sgn(u2t), footnote 4
   const double h_norm_sq = out.H.squaredNorm();

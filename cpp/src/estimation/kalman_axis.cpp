@@ -23,6 +23,12 @@ Eigen::Matrix3d KalmanAxis::transition(double T) noexcept {
   return F;
 }
 
+void KalmanAxis::reset() noexcept {
+  initialised_ = false;
+  z_.setZero();
+  P_.setIdentity();
+}
+
 void KalmanAxis::initialise(double y) noexcept {
   z_ << y, 0.0, 0.0;
   P_ = Eigen::Vector3d(params_.sigma_y * params_.sigma_y,

@@ -21,7 +21,7 @@ PoseFilter::PoseFilter(const PoseFilterParams& params)
       axes_{KalmanAxis(params.theta), KalmanAxis(params.position), KalmanAxis(params.position)} {}
 
 void PoseFilter::reset() noexcept {
-  for (auto& axis : axes_) axis = KalmanAxis(axis.params());
+  for (auto& axis : axes_) axis.reset();
   initialised_ = false;
   t_ = 0.0;
   last_interval_ = 0.0;

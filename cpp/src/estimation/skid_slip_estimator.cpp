@@ -47,11 +47,13 @@ SkidSlipEstimate SkidSlipEstimator::estimate(const PoseFilter& filter) const noe
   const double du2 = du2_filtered_;
   out.raw.omega_s = z_v[0] - u1;                                   // (29), δω = 1
   out.raw.v_s << z_v[1] - u2 * cv, z_v[2] - u2 * sv;                // (30)–(31), δ = 1
-  out.raw.dv_s << z_a[1] + u2 * z_v[0] * sa - du2 * ca,             // (32)–(33), δ = 1
-      z_a[2] - u2 * z_v[0] * ca - du2 * sa;
+  out.raw.dv_s << z_a[1] - du2 * ca, z_a[2] - du2 * sa;             // (32)–(33), δ = 1, ...
+  out.raw.dv_s_du2 << z_v[0] * sa, -z_v[0] * ca;                     // ... + u2 · this
   out.slip.omega_s = params_.delta_omega * out.raw.omega_s;
   out.slip.v_s = Eigen::Vector2d(params_.delta_x, params_.delta_y).cwiseProduct(out.raw.v_s);
   out.slip.dv_s = Eigen::Vector2d(params_.delta_x, params_.delta_y).cwiseProduct(out.raw.dv_s);
+  out.slip.dv_s_du2 =
+      Eigen::Vector2d(params_.delta_x, params_.delta_y).cwiseProduct(out.raw.dv_s_du2);
   const double c = ca;  // R(θ) at ẑ1q: the same angle as (32)–(33)
   const double s = sa;
   const auto to_local = [c, s](const Eigen::Vector2d& v) {

@@ -7,9 +7,6 @@
 #include "vfo/util/validate.hpp"
 
 namespace vfo {
-namespace {
-
-}  // namespace
 
 void validate_schedule(const ScheduleParams& s) {
   require_non_negative("ScheduleParams.warmup", s.warmup);
@@ -22,7 +19,9 @@ void validate_schedule(const ScheduleParams& s) {
       throw std::invalid_argument(os.str());
     }
   }
-  require_finite("ScheduleParams.initial_offset", s.initial_offset.sum());
+  require_finite("ScheduleParams.initial_offset[0]", s.initial_offset[0]);
+  require_finite("ScheduleParams.initial_offset[1]", s.initial_offset[1]);
+  require_finite("ScheduleParams.initial_offset[2]", s.initial_offset[2]);
 }
 
 namespace {

@@ -16,6 +16,8 @@ const Eigen::Vector3d kSlip(0.3, 0.05, -0.08);
 
 struct ClosedLoopRun {
   double e_a0 = 0.0;                 // e_a at t = 0 [rad]
+  double max_late_u2_sign = -1e300;  // max of sgn(u2t)·(−u2) over t > 2 s: < 0 when u2 keeps sgn(u2t)
+  double max_late_e_theta = 0.0;     // max |e_θ| over the last 5 s [rad]
   double worst_e_a_deviation = 0.0;  // max |e_a(t) − e_a(0) e^{−k1 t}| over the first 2 s [rad]
   double residual = 0.0;             // max ‖e*‖ over the last 5 s [m]
   double final_error = 0.0;          // ‖e*‖ at the end [m]
@@ -48,7 +50,14 @@ ClosedLoopRun run_closed_loop(const Trajectory& traj, double period, bool compen
       run.worst_e_a_deviation = std::max(run.worst_e_a_deviation, std::abs(out.e_a - expected));
     }
     const double error = out.e.tail<2>().norm();
-    if (t >= duration - 5.0) run.residual = std::max(run.residual, error);
+    if (t >= duration - 5.0) {
+      run.residual = std::max(run.residual, error);
+      run.max_late_e_theta = std::max(run.max_late_e_theta, std::abs(out.e[0]));
+    }
+    if (t > 2.0) {
+      const double sign = traj.sample(t).u2 < 0.0 ? -1.0 : 1.0;
+      run.max_late_u2_sign = std::max(run.max_late_u2_sign, -sign * out.u2);
+    }
     run.final_error = error;
     plant.set_input(out.u1, out.u2);
     plant.advance(period);
@@ -88,6 +97,10 @@ TEST(VfoController, BackwardCircleConverges) {
   const ClosedLoopRun run = run_closed_loop(circle, 1e-3, true);
   EXPECT_LT(run.final_error, 1e-3);
   EXPECT_LT(run.worst_e_a_deviation, 0.02 * std::abs(run.e_a0));
+  // sgn(u2t) in (13): the robot drives in reverse gear, facing against the path tangent, so the
+  // heading error settles to the skid-slip angle (small here), not to π.
+  EXPECT_LT(run.max_late_u2_sign, 0.0);
+  EXPECT_LT(run.max_late_e_theta, 0.2);
 }
 
 TEST(VfoController, BackwardLemniscateConverges) {
@@ -159,6 +172,25 @@ TEST(VfoController, FirstThetaAIsNearestBranchToRobotHeading) {
   const VfoOutput out = controller.compute(line.sample(0.0), Eigen::Vector3d(20.1, 0.0, 0.0));
   EXPECT_LE(std::abs(out.e_a), kPi);
   EXPECT_NEAR(out.theta_a, 6.0 * kPi, 1e-9);
+}
+
+// θ_a follows H* continuously (13): with the heading held fixed while the reference goes round
+// the circle, θ_a grows without 2π jumps and e_a leaves (−π, π].
+TEST(VfoController, ThetaAStaysOnOneContinuousBranch) {
+  const CircleTrajectory circle;
+  VfoController controller;
+  double previous = 0.0;
+  double largest_step = 0.0;
+  double largest_e_a = 0.0;
+  for (int k = 0; k < 4000; ++k) {
+    const ReferenceSample r = circle.sample(1e-3 * k);  // 4 s: two turns of q̇_t*
+    const VfoOutput out = controller.compute(r, Eigen::Vector3d(0.0, r.x, r.y));  // θ held at 0
+    if (k > 0) largest_step = std::max(largest_step, std::abs(out.theta_a - previous));
+    largest_e_a = std::max(largest_e_a, std::abs(out.e_a));
+    previous = out.theta_a;
+  }
+  EXPECT_LT(largest_step, 0.1);
+  EXPECT_GT(largest_e_a, 3.0 * kPi);
 }
 
 TEST(VfoController, InvalidGainsThrow) {

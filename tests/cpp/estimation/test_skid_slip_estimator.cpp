@@ -42,7 +42,7 @@ TEST(SkidSlipEstimator, RecoversConstantSkidSlipFromNoiseFreeData) {
   EXPECT_NEAR(est.slip.v_s[1], slip[2], 2e-3);
   // v̇_s* = 0 truly; the residual is the acceleration filter's lag (≈ 1.75 samples at these noise
   // settings) on an acceleration of u2·θ̇ = 1.38 m/s² turning at 2.3 rad/s: 1.38·2.3·1.75/64 ≈ 0.09.
-  EXPECT_LT(est.slip.dv_s.norm(), 0.1);
+  EXPECT_LT(est.slip.acceleration(u2).norm(), 0.1);
   // Local frame: R(θ)ᵀ v_s with θ the filter heading.
   const double th = filter.pose()[0];
   EXPECT_NEAR(est.v_s_local[0], std::cos(th) * est.slip.v_s[0] + std::sin(th) * est.slip.v_s[1],
@@ -63,6 +63,7 @@ TEST(SkidSlipEstimator, CautiousCoefficientsScaleTheEstimate) {
   EXPECT_NEAR(eb.slip.omega_s, 0.45 * ea.slip.omega_s, 1e-15);
   EXPECT_NEAR(eb.slip.v_s[0], 0.4 * ea.slip.v_s[0], 1e-15);
   EXPECT_NEAR(eb.slip.dv_s[1], 0.4 * ea.slip.dv_s[1], 1e-15);
+  EXPECT_NEAR(eb.slip.dv_s_du2[0], 0.4 * ea.slip.dv_s_du2[0], 1e-15);
 }
 
 TEST(SkidSlipEstimator, FilteredU2RateFollowsARamp) {

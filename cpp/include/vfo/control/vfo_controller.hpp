@@ -2,6 +2,8 @@
 /// @file
 /// VFO tracking controller with nonlinear feed-forward skid-slip compensation, eqs. (10)–(20).
 ///
+/// Order of computation (no algebraic loop): H* (22), u2 (20), ė* = q̇_t* − (g2* u2 + v_s*),
+/// Ḣ* = kp ė* + q̈_t* − v̇_s*(u2), θ_a (13), θ̇_a (17), u1 (19).
 /// Symbols follow the paper: e* position error (3), H* = kp e* + q̇_t* − v_s* (22),
 /// θ_a = Atan2c(σH3, σH2) with σ = sgn(u2t) (13), e_a = θ_a − θ (14), θ̇_a (17),
 /// u1 = k1 e_a + θ̇_a − ω_s (19), u2 = H2 cos θ + H3 sin θ (20).

@@ -29,6 +29,8 @@ class KalmanAxis {
   /// @throws std::invalid_argument if a σ is negative or not finite, or σy or an initial σ is 0.
   explicit KalmanAxis(const KalmanAxisParams& params = {});
 
+  /// Back to the uninitialised state (allocation-free; the station calls it on recovery).
+  void reset() noexcept;
   /// Starts the filter at z = [y, 0, 0] with P = P0.
   void initialise(double y) noexcept;
   /// Prediction over T > 0 seconds: z ← F z, P ← F P Fᵀ + W. A missing frame is a predict only.

@@ -6,11 +6,14 @@
 ///   ω̂_s   = δω (ẑ1v − u1⁻)                                   (29)
 ///   v̂_sx  = δx (ẑ2v − u2⁻ cos ẑ1q)                           (30)
 ///   v̂_sy  = δy (ẑ3v − u2⁻ sin ẑ1q)                           (31)
-///   v̂̇_sx = δx (ẑ2a + u2⁻ ẑ1v sin ẑ1q − u̇2ᶠ cos ẑ1q)          (32)
-///   v̂̇_sy = δy (ẑ3a − u2⁻ ẑ1v cos ẑ1q − u̇2ᶠ sin ẑ1q)          (33)
+///   v̂̇_sx = δx (ẑ2a + u2 ẑ1v sin ẑ1q − u̇2ᶠ cos ẑ1q)           (32)
+///   v̂̇_sy = δy (ẑ3a − u2 ẑ1v cos ẑ1q − u̇2ᶠ sin ẑ1q)           (33)
 ///
-/// u⁻ are the controls applied over the last sample (one-sample delay, footnote 8: it avoids an
-/// algebraic loop); u̇2ᶠ is the finite difference of u2 passed through a first-order low-pass.
+/// u⁻ are the controls applied over the last sample (one-sample delay, footnote 8: the velocity
+/// estimates enter (19)–(20), so they cannot wait for this sample's u). (32)–(33) use this sample's
+/// u2, as printed: they are returned as v̇_s* = dv_s + u2·dv_s_du2 (see SkidSlip), and the
+/// controller evaluates them after (20). u̇2ᶠ is the finite difference of the applied u2 passed
+/// through a first-order low-pass.
 ///
 /// Time alignment (an addition to the paper, on by default): in the model (27) q(n+1) = q(n) + T v(n),
 /// so the filter's ẑ_v is the forward difference, the velocity half a sample after the frame.

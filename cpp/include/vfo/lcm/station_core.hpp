@@ -88,7 +88,6 @@ class StationCore {
   bool have_frame_ = false;        // any frame with a valid utime seen
   bool have_valid_ = false;        // a valid frame seen since the last (re)start
   bool reference_started_ = false; // t0 fixed since the last START
-  bool pending_reset_ = false;     // START received: reset at the next frame
   std::int64_t utime_base_ = 0;    // [us] first frame's utime: t = (utime − base) · 1e-6
   std::int64_t last_utime_ = 0;    // [us] last accepted-time frame
   std::int64_t last_valid_utime_ = 0;  // [us]
