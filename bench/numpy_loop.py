@@ -251,8 +251,10 @@ class NumpyTrackingLoop:
         delta = np.array([self.p.delta_x, self.p.delta_y])
         omega_s = self.p.delta_omega * (zv[0] - u1)                         # (29)
         v_s = delta * (zv[1:] - u2 * g_v)                                    # (30)–(31)
-        dv_s = delta * (za[1:] - u2 * zv[0] * g_perp - du2 * g)             # (32)–(33)
-        return omega_s, v_s, dv_s
+        # (32)–(33) with this sample's u2, known after (20): v̇_s* = dv_s + u2 · dv_s_du2.
+        dv_s = delta * (za[1:] - du2 * g)
+        dv_s_du2 = -delta * zv[0] * g_perp
+        return omega_s, v_s, (dv_s, dv_s_du2)
 
     def _control(self, t: float, pose: np.ndarray, status: str) -> "NumpyTrackingLoop.Output":
         p = self.p
@@ -261,7 +263,7 @@ class NumpyTrackingLoop:
         theta_t, q_t, dq_t, ddq_t, u2_t = self.circle.sample(t - self.t0)
         omega_s, v_s, dv_s = self._skid_slip()
         if not self.compensation:
-            omega_s_used, v_s_used, dv_s_used = 0.0, np.zeros(2), np.zeros(2)
+            omega_s_used, v_s_used, dv_s_used = 0.0, np.zeros(2), (np.zeros(2), np.zeros(2))
         else:
             omega_s_used, v_s_used, dv_s_used = omega_s, v_s, dv_s
 
@@ -272,7 +274,7 @@ class NumpyTrackingLoop:
         e = q_t - pose[1:]                                                   # (3)
         H = p.kp * e + dq_t - v_s_used                                       # (22)
         u2 = float(H @ g2)                                                   # (20)
-        dH = p.kp * (dq_t - (u2 * g2 + v_s_used)) + ddq_t - dv_s_used
+        dH = p.kp * (dq_t - (u2 * g2 + v_s_used)) + ddq_t - (dv_s_used[0] + u2 * dv_s_used[1])
         h_sq = float(H @ H)
         if math.sqrt(h_sq) > p.epsilon:
             sigma = -1.0 if u2_t < 0.0 else 1.0
