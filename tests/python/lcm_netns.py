@@ -53,7 +53,10 @@ def run_scenario(name: str, out_dir: Path, timeout: float = 60.0) -> dict[str, A
     if unshare is None:
         raise RuntimeError("unshare (util-linux) is required for the LCM integration tests")
     out_dir.mkdir(parents=True, exist_ok=True)
-    proc = subprocess.run([unshare, "-n", sys.executable, __file__, name, str(out_dir)],
+    # As root a plain network namespace; otherwise also a user namespace in which we are root
+    # (Debian 12 allows unprivileged user namespaces), so `ip link` works for any user.
+    flags = ["-n"] if os.geteuid() == 0 else ["-r", "-n"]
+    proc = subprocess.run([unshare, *flags, sys.executable, __file__, name, str(out_dir)],
                           capture_output=True, text=True, timeout=timeout, env=os.environ.copy())
     (out_dir / "helper.log").write_text(proc.stdout + proc.stderr, encoding="utf-8")
     if proc.returncode != 0:

@@ -51,7 +51,7 @@
 //    0.002 rad/s.
 // creep_longitudinal 0.05 m/s on A–C mainly sets the yaw-rate skid ω_s (0.02 m/s gives
 // ω_s ≈ 0.08 rad/s on A with v_sy^l −0.097); the paper does not report ω_s, so the softer value,
-// which also integrates at dt = 1e-3 with 2–3 sub-steps, is an assumption. Support friction
+// which also lets A–C integrate at the 1 kHz base step, is an assumption. Support friction
 // (μ 0.3, 0.01 m/s) is that of a plastic skid, the same on all grounds (scaled by the same field).
 
 #include "vfo/plant/ground.hpp"

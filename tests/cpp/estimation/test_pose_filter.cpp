@@ -27,6 +27,18 @@ TEST(PoseFilter, UnwrapsThetaAcrossManyTurnsAndMissedFrames) {
   }
 }
 
+// 80 missing frames at 3.1 rad/s: θ turns 3.9 rad (> π) unseen. Unwrapping against the
+// filter's prediction still lands on the right branch; against the last measurement it would not.
+TEST(PoseFilter, UnwrapsAcrossABurstLongerThanHalfATurn) {
+  PoseFilter filter;
+  const double T = 1.0 / 64.0, rate = 3.1;
+  int n = 0;
+  for (; n < 64 * 5; ++n) filter.update(n * T, wrap_angle(rate * n * T), 0.0, 0.0);
+  for (int k = 0; k < 80; ++k, ++n) filter.predict_to(n * T);
+  for (int k = 0; k < 10; ++k, ++n) filter.update(n * T, wrap_angle(rate * n * T), 0.0, 0.0);
+  EXPECT_NEAR(filter.pose()[0], rate * (n - 1) * T, 0.05);
+}
+
 TEST(PoseFilter, NonFinitePoseIsPredictOnlyAndBadTimeIsRejected) {
   PoseFilter filter;
   EXPECT_EQ(filter.update(0.0, 0.1, 1.0, 2.0), FrameStatus::kInitialised);

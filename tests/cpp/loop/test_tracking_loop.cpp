@@ -108,6 +108,25 @@ TEST(TrackingLoop, SameInputGivesBitIdenticalCommands) {
   EXPECT_NEAR(a.status().tau, 499.0 / 64.0, 1e-12);
 }
 
+// The estimator's u⁻ is the input the robot really got: the rescaled one. With a low wheel limit
+// every command is rescaled, and ω̂_s (δω = 1) must equal ẑ1v − u1 of the previous applied command.
+TEST(TrackingLoop, EstimatorUsesTheRescaledCommand) {
+  TrackingLoopParams params;
+  params.wheels.omega_max = 20.0;  // the circle needs ≈ 52 rad/s on the outer wheel
+  TrackingLoop loop(std::make_shared<CircleTrajectory>(), params);
+  const CircleTrajectory circle;
+  Eigen::Vector2d applied_before = Eigen::Vector2d::Zero();
+  for (int n = 0; n < 20; ++n) {
+    const ReferenceSample r = circle.sample(n / 64.0);
+    const TrackingStatus& s = loop.step(n / 64.0, wrap_angle(r.theta), r.x, r.y);
+    ASSERT_LT(s.command.scale, 1.0);
+    if (n > 0) {
+      EXPECT_DOUBLE_EQ(s.skid_slip.raw.omega_s, s.velocity_estimate[0] - applied_before[0]);
+    }
+    applied_before = s.command.u_applied;
+  }
+}
+
 TEST(TrackingLoop, NullTrajectoryThrows) {
   EXPECT_THROW(TrackingLoop(nullptr), std::invalid_argument);
 }

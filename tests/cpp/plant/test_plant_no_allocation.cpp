@@ -1,6 +1,9 @@
 // Heap allocations per plant step must be zero. The counting operator new is defined once for
 // the binary in loop/test_no_allocation.cpp.
 
+#include <cmath>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "../loop/allocation_counter.hpp"
@@ -11,12 +14,13 @@ namespace {
 
 using testing::AllocationCounter;
 
-// 10,000 steps of 1 ms (each 2 RK4 sub-steps on ground C) with the command changing, on a
-// uniform and on a non-uniform (friction field) ground, plus every per-step getter.
+// 10,000 steps of 1 ms with the command changing, on ground C uniform and with its friction
+// field (one RK4 step per ms) and on the adhesive ground (tens of sub-steps per ms), plus every
+// per-step getter.
 TEST(PlantNoAllocation, AdvanceNeverAllocates) {
-  for (double mu_variation : {0.0, 0.2}) {
-    GroundParams ground = ground_preset("C");
-    ground.mu_variation = mu_variation;
+  for (const char* name : {"C", "C-field", "adhesive"}) {
+    GroundParams ground = ground_preset(std::string(name) == "adhesive" ? "adhesive" : "C");
+    ground.mu_variation = std::string(name) == "C" ? 0.0 : ground.mu_variation;
     Mtv3Plant plant(Mtv3Params{}, ground);
     plant.reset(Eigen::Vector3d::Zero(), 0.93, 3.1);
     double sum = 0.0;
@@ -32,7 +36,7 @@ TEST(PlantNoAllocation, AdvanceNeverAllocates) {
       }
       allocations = counter.count();
     }
-    EXPECT_EQ(allocations, 0u) << "mu_variation " << mu_variation;
+    EXPECT_EQ(allocations, 0u) << name;
     EXPECT_TRUE(std::isfinite(sum));
     EXPECT_NEAR(plant.time(), 10.0, 1e-9);
   }
