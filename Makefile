@@ -54,7 +54,7 @@ demo: install
 bench: install
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake -S . -B $(CPP_BUILD) -G Ninja -DVFO_BUILD_TESTS=ON -DVFO_BUILD_BENCHMARKS=ON \
 	  -DPython_EXECUTABLE=$(CURDIR)/$(PY) -DCMAKE_BUILD_TYPE=Release
-	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build $(CPP_BUILD) -j2 --target vfo_bench
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build $(CPP_BUILD) -j2 --target vfo_bench vfo-station vfo-robot-sim vfo_lcm_peer
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) bench/run_all.py --cpp-bench $(CPP_BUILD)/bench/vfo_bench
 
 clean:

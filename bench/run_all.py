@@ -4,7 +4,11 @@ Builds nothing: it runs the Google Benchmark binary ``vfo_bench`` (JSON output) 
 build and the Python benchmarks of bench/python with the interpreter that runs this script (which
 must import ``vfo_py``). Benchmarks, not tests: a missed target is reported, never an error.
 
-    python bench/run_all.py [--cpp-bench build/cpp/bench/vfo_bench] [--quick]
+    python bench/run_all.py [--cpp-bench build/cpp/bench/vfo_bench] [--quick] [--skip-lcm]
+        [--lcm-duration 60] [--lcm-priority normal,fifo]
+
+The LCM section (bench/lcm/run_lcm.py, root: it runs vfo-station, vfo-robot-sim and
+bench/lcm/vfo_lcm_peer in a private network namespace) runs by default; --skip-lcm leaves it out.
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ from typing import Any
 BENCH = Path(__file__).resolve().parent
 ROOT = BENCH.parent
 PY_BENCHES = ("bench_loop", "bench_experiment", "bench_sweep")
+LCM_RUNNER = BENCH / "lcm" / "run_lcm.py"
 FRAMES_90S = 5760  # 90 s at 64 Hz
 SIMULATED_S = 90.0
 
@@ -103,7 +108,7 @@ def _python(name: str, quick: bool) -> dict[str, Any]:
         return json.loads(path.read_text(encoding="utf-8"))
 
 
-def _targets(cpp: dict[str, dict[str, float]], py: dict[str, dict[str, Any]]) -> list[dict[str, Any]]:
+def _targets(cpp: dict[str, dict[str, float]], py: dict[str, dict[str, Any]], lcm: dict[str, Any] | None = None) -> list[dict[str, Any]]:
     med = lambda name: cpp[name]["median_ns"]  # noqa: E731
     exp_a_ms = med("BM_PaperExperiment_90s/A") / 1e6
     exp_worst_ms = max(med(f"BM_PaperExperiment_90s/{g}") for g in "ABC") / 1e6
@@ -124,7 +129,7 @@ def _targets(cpp: dict[str, dict[str, float]], py: dict[str, dict[str, Any]]) ->
         ("C++ vs the NumPy loop, same 5,760 frames (loop vs loop; whole C++ experiment vs NumPy loop)", f"{numpy_vs_cpp_loop:.0f}×; {numpy_vs_cpp_experiment:.1f}×", "≥ 200×", numpy_vs_cpp_loop >= 200),
         ("tracking-loop step called from Python (step_command; step with status copy)", f"{lp['python_step_command_ns'] / 1e3:.2f} µs; {lp['python_step_ns'] / 1e3:.2f} µs", "≤ 1.5 µs", lp["python_step_command_ns"] <= 1500),
         (f"{sw['runs']}-run sweep on 2 workers (processes; threads)", f"{sw['sweep_process_s']:.1f} s; {sw['sweep_thread_s']:.1f} s", "≤ 20 s", sweep_s <= 20),
-    ]
+    ] + (_lcm_targets(lcm) if lcm else [])
     return [{"figure": f, "measured": m, "target": t, "met": bool(ok)} for f, m, t, ok in rows] + [
         {"derived": {"python_slower_pct": python_slower, "numpy_vs_cpp_loop": numpy_vs_cpp_loop,
                      "numpy_vs_cpp_experiment": numpy_vs_cpp_experiment, "realtime_factor_A": SIMULATED_S / exp_a_ms * 1e3,
@@ -132,7 +137,109 @@ def _targets(cpp: dict[str, dict[str, float]], py: dict[str, dict[str, Any]]) ->
     ]
 
 
-def _markdown(machine: dict[str, Any], cpp: dict[str, dict[str, float]], py: dict[str, dict[str, Any]], targets: list[dict[str, Any]], cmd: str) -> str:
+def _lcm(bin_dir: Path, peer: Path, quick: bool, duration: float, priorities: list[str]) -> dict[str, Any]:
+    """bench/lcm/run_lcm.py once per scheduling priority; {priority: its result}."""
+    out: dict[str, Any] = {}
+    missing = [str(x) for x in (bin_dir / "vfo-station", bin_dir / "vfo-robot-sim", peer) if not x.is_file()]
+    if missing:
+        # e.g. `make bench` builds only vfo_bench: build the targets vfo-station vfo-robot-sim vfo_lcm_peer too.
+        print(f"run_all: LCM benchmarks left out, not built: {', '.join(missing)}", file=sys.stderr)
+        return {p: {"error": "not built: " + ", ".join(missing)} for p in priorities}
+    for prio in priorities:
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "lcm.json"
+            cmd = [sys.executable, str(LCM_RUNNER), "--bin-dir", str(bin_dir), "--peer", str(peer),
+                   "--duration", f"{duration:g}", "--priority", prio, "--json", str(path)]
+            if quick:
+                cmd += ["--sweep-duration", "2", "--sim-frames", "1024"]
+            print("$", " ".join(cmd), flush=True)
+            if subprocess.run(cmd).returncode != 0 or not path.exists():
+                out[prio] = {"error": "run_lcm.py failed"}
+                continue
+            out[prio] = json.loads(path.read_text(encoding="utf-8"))
+    return out
+
+
+def _us(x: float) -> str:
+    return f"{x * 1e6:,.0f} µs" if x >= 1e-4 else f"{x * 1e6:.1f} µs"
+
+
+def _lcm_targets(lcm: dict[str, Any]) -> list[tuple[str, str, str, bool]]:
+    rows = []
+    for prio, r in lcm.items():
+        if "error" in r:
+            rows.append((f"LCM benchmarks ({prio})", r["error"], "", False))
+            continue
+        tag = "normal priority" if prio == "normal" else "SCHED_FIFO 50"
+        c1 = r["confirm"][0]  # 1 kHz for --duration
+        st = c1["station"]
+        rows.append((f"vfo-station frame receipt → command published, inside the station ({c1['frames']:,} frames at "
+                     f"1 kHz, {tag}; from the LCM callback entry, monotonic; and from the kernel SO_TIMESTAMP of the datagram)",
+                     f"callback: p50 {_us(st['median_s'])}, p99 {_us(st['p99_s'])}, max {_us(st['max_s'])}; socket: p50 "
+                     f"{_us(st['socket_median_s'])}, p99 {_us(st['socket_p99_s'])}, max {_us(st['socket_max_s'])}",
+                     "p50 ≤ 20 µs, p99 ≤ 100 µs", st["median_s"] <= 20e-6 and st["p99_s"] <= 100e-6))
+        sim = r["sim"]
+        rt = sim["round_trip"]
+        rows.append((f"round trip frame published → command received, vfo-robot-sim --lockstep peer "
+                     f"({rt.get('count', 0):,} frames at {sim['frame_rate_hz']:g} Hz, {tag})",
+                     f"p50 {_us(rt['median_s'])}, p99 {_us(rt['p99_s'])}, max {_us(rt['max_s'])}",
+                     "p50 ≤ 150 µs, p99 ≤ 500 µs", rt["median_s"] <= 150e-6 and rt["p99_s"] <= 500e-6))
+        rows.append((f"round trip frame published → command received, vfo_lcm_peer at 1 kHz ({c1['rtt_count']:,} frames, {tag})",
+                     f"p50 {_us(c1['rtt_median_s'])}, p99 {_us(c1['rtt_p99_s'])}, max {_us(c1['rtt_max_s'])}",
+                     "p50 ≤ 150 µs, p99 ≤ 500 µs", c1["rtt_median_s"] <= 150e-6 and c1["rtt_p99_s"] <= 500e-6))
+        sweep = ", ".join(f"{s['rate_hz'] / 1e3:g} kHz {'ok' if s['no_missed_frame'] else 'missed ' + str(s['missing'])}"
+                          for s in r["sweep"])
+        confirm = ", ".join(f"{c['rate_hz'] / 1e3:g} kHz {'ok' if c['no_missed_frame'] else 'missed ' + str(c['missing'])}"
+                            for c in r["confirm"])
+        rate = r["sustained_rate_hz"]
+        rows.append((f"highest vision rate with no missed frame for {r['duration_s']:g} s ({tag})",
+                     f"{rate / 1e3:g} kHz (sweep {r['sweep_duration_s']:g} s each: {sweep}; {r['duration_s']:g} s: {confirm})",
+                     "≥ 1 kHz for 60 s", rate >= 1000 and r["duration_s"] >= 60))
+    return rows
+
+
+def _lcm_markdown(lcm: dict[str, Any]) -> list[str]:
+    lines = ["", "## LCM (vfo-station over UDP multicast on loopback, private network namespace, ttl=0)", "",
+             "Peers: vfo-robot-sim --lockstep (sim) and bench/lcm/vfo_lcm_peer (fixed rate, open loop, frames of the "
+             "paper's circle). rtt: frame published → its command received by the peer. station: LCM callback entry → "
+             "command published (monotonic); socket: kernel SO_TIMESTAMP of the frame → command published. "
+             "Missing: frames without their command.", "",
+             ]
+    for prio, r in lcm.items():
+        sp = r.get("stall_probe")
+        if sp and "max_s" in sp:
+            lines.append(f"Stall probe ({prio}: {sp['sleeps']:,} sleeps of 1 ms in {sp['seconds']:g} s before the runs): oversleep "
+                         f"p50 {_us(sp['median_s'])}, p99 {_us(sp['p99_s'])}, max {_us(sp['max_s'])}; "
+                         f"{sp['over_1ms']} > 1 ms, {sp['over_5ms']} > 5 ms, {sp['over_20ms']} > 20 ms.")
+            lines.append("")
+    lines += ["| priority | run | rate | frames | missing | achieved rate | rtt p50 / p99 / p99.9 / max | station p50 / p99 / max "
+             "| socket p50 / p99 / max | UDP rcvbuf errors | load avg start → end |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for prio, r in lcm.items():
+        if "error" in r:
+            lines.append(f"| {prio} | {r['error']} | | | | | | | | | |")
+            continue
+        sim = r["sim"]
+        rt, st = sim["round_trip"], sim["station"]
+        lines.append(f"| {prio} | sim lock-step | {sim['frame_rate_hz']:g} Hz | {rt.get('frames', 0):,} | "
+                     f"{rt.get('frames', 0) - rt.get('count', 0)} | | {_us(rt['median_s'])} / {_us(rt['p99_s'])} / – / {_us(rt['max_s'])} | "
+                     f"{_us(st['median_s'])} / {_us(st['p99_s'])} / {_us(st['max_s'])} | {_us(st['socket_median_s'])} / "
+                     f"{_us(st['socket_p99_s'])} / {_us(st['socket_max_s'])} | {sim['udp'].get('RcvbufErrors', '?')} | "
+                     f"{sim['load_average_start'][0]} → {sim['load_average_end'][0]} |")
+        for kind, runs in (("sweep", r["sweep"]), ("confirm", r["confirm"])):
+            for c in runs:
+                st = c["station"]
+                lines.append(f"| {prio} | {kind} {c['duration_s']:g} s | {c['rate_hz']:g} Hz | {c['frames']:,} | {c['missing']} | "
+                             f"{c['achieved_rate_hz']:.1f} Hz | {_us(c['rtt_median_s'])} / {_us(c['rtt_p99_s'])} / "
+                             f"{_us(c['rtt_p999_s'])} / {_us(c['rtt_max_s'])} | {_us(st['median_s'])} / {_us(st['p99_s'])} / "
+                             f"{_us(st['max_s'])} | {_us(st['socket_median_s'])} / {_us(st['socket_p99_s'])} / "
+                             f"{_us(st['socket_max_s'])} | {c['udp'].get('RcvbufErrors', '?')} | "
+                             f"{c['load_average_start']:.2f} → {c['load_average_end']:.2f} |")
+    return lines
+
+
+def _markdown(machine: dict[str, Any], cpp: dict[str, dict[str, float]], py: dict[str, dict[str, Any]], targets: list[dict[str, Any]], cmd: str,
+              lcm: dict[str, Any] | None = None) -> str:
     lines = ["# vfo benchmark results", "", f"Written by `{cmd}` (bench/run_all.py). Medians; ratios from this one run. "
              "Benchmarks, not tests: CI does not fail on speed.", "", "| machine | |", "|---|---|"]
     for key in ("date", "cpu", "cpus", "threads_per_core", "compiler", "build_type", "python", "numpy", "load_average_start", "load_average_end"):
@@ -156,6 +263,8 @@ def _markdown(machine: dict[str, Any], cpp: dict[str, dict[str, float]], py: dic
         for key, value in res.items():
             shown = f"{value:.4g}" if isinstance(value, float) else str(value)
             lines.append(f"| {bench} | {key} | {shown} |")
+    if lcm:
+        lines += _lcm_markdown(lcm)
     return "\n".join(lines) + "\n"
 
 
@@ -164,6 +273,12 @@ def main() -> int:
     parser.add_argument("--cpp-bench", default=str(ROOT / "build" / "cpp" / "bench" / "vfo_bench"))
     parser.add_argument("--out-dir", default=str(BENCH))
     parser.add_argument("--quick", action="store_true", help="one repetition each (smoke run)")
+    parser.add_argument("--skip-lcm", action="store_true", help="leave out the LCM benchmarks (bench/lcm)")
+    parser.add_argument("--lcm-bin-dir", help="vfo-station and vfo-robot-sim (default: <build>/cpp/apps of --cpp-bench)")
+    parser.add_argument("--lcm-peer", help="vfo_lcm_peer (default: next to --cpp-bench)")
+    parser.add_argument("--lcm-duration", type=float, help="LCM confirmation runs [s] (default 60; --quick: 5)")
+    parser.add_argument("--lcm-priority", default="normal,fifo",
+                        help="comma-separated: normal and/or fifo (SCHED_FIFO 50 via chrt) [default normal,fifo]")
     args = parser.parse_args()
     cpp_bench = Path(args.cpp_bench)
     if not cpp_bench.exists():
@@ -174,13 +289,23 @@ def main() -> int:
     cpp, context = _cpp(cpp_bench, args.quick)
     machine["benchmark_library_build_type"] = context.get("library_build_type", "?")
     py = {name: _python(name, args.quick) for name in PY_BENCHES}
+    lcm: dict[str, Any] = {}
+    if not args.skip_lcm:
+        bin_dir = Path(args.lcm_bin_dir) if args.lcm_bin_dir else cpp_bench.parent.parent / "cpp" / "apps"
+        peer = Path(args.lcm_peer) if args.lcm_peer else cpp_bench.parent / "vfo_lcm_peer"
+        duration = args.lcm_duration if args.lcm_duration is not None else (5.0 if args.quick else 60.0)
+        lcm = _lcm(bin_dir, peer, args.quick, duration, [p for p in args.lcm_priority.split(",") if p])
     machine["load_average_end"] = os.getloadavg()[0]
-    targets = _targets(cpp, py)
+    targets = _targets(cpp, py, lcm)
     out = Path(args.out_dir)
-    cmd = "python bench/run_all.py" + (" --quick" if args.quick else "")
+    cmd = "python bench/run_all.py" + (" --quick" if args.quick else "") + (" --skip-lcm" if args.skip_lcm else "")
+    if args.lcm_duration is not None and not args.skip_lcm:
+        cmd += f" --lcm-duration {args.lcm_duration:g}"
     results = {"machine": machine, "command": cmd, "cpp": cpp, "python": py, "targets": targets}
+    if lcm:
+        results["lcm"] = lcm
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
-    (out / "RESULTS.md").write_text(_markdown(machine, cpp, py, targets, cmd), encoding="utf-8")
+    (out / "RESULTS.md").write_text(_markdown(machine, cpp, py, targets, cmd, lcm), encoding="utf-8")
     print(f"written {out / 'results.json'} and {out / 'RESULTS.md'}")
     for t in targets[:-1]:
         print(f"  {'met ' if t['met'] else 'MISS'} {t['figure']}: {t['measured']} (target {t['target']})")

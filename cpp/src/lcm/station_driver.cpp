@@ -15,6 +15,14 @@ namespace {
 
 constexpr int kBufferSize = 4096;  // larger than every vfo_lcm message
 
+// Telemetry only (never fed to the loop): LCM stamps each datagram with the kernel's arrival
+// time (SO_TIMESTAMP, CLOCK_REALTIME µs in lcm_recv_buf_t::recv_utime).
+std::int64_t realtime_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
 const char* state_name(std::int8_t state) {
   switch (state) {
     case vfo_lcm::vfo_status_t::STATE_IDLE: return "IDLE";
@@ -61,6 +69,8 @@ StationDriver::StationDriver(StationCore& core, const StationDriverOptions& opti
   lcm_ = lcm_create(c.url.c_str());
   if (lcm_ == nullptr) throw std::runtime_error("LCM: cannot open URL '" + c.url + "'");
   latencies_.reserve(options.latency_capacity);
+  socket_latencies_.clear();
+  socket_latencies_.reserve(options.latency_report.empty() ? 0 : options.latency_capacity);
   // LCM drops the oldest queued messages of a subscription beyond its capacity (default 30);
   // every frame must reach the loop for the run to be a pure function of the frame sequence.
   lcm_subscription_set_queue_capacity(
@@ -85,6 +95,9 @@ void StationDriver::on_vision(const lcm_recv_buf_t* rbuf, const char*, void* use
     const double latency = monotonic_seconds() - received;
     self->core_.set_latency(latency);
     if (self->latencies_.size() < self->latencies_.capacity()) self->latencies_.push_back(latency);
+    if (self->socket_latencies_.size() < self->socket_latencies_.capacity()) {
+      self->socket_latencies_.push_back(1e-9 * static_cast<double>(realtime_ns() - 1000 * rbuf->recv_utime));
+    }
   }
   self->publish_status();
 }
@@ -166,6 +179,7 @@ int StationDriver::run(const volatile std::sig_atomic_t& stop_flag) {
 
 void StationDriver::write_latency_report() const {
   const LatencyStats s = latency_stats(latencies_);
+  const LatencyStats k = latency_stats(socket_latencies_);
   std::FILE* f = std::fopen(options_.latency_report.c_str(), "w");
   if (f == nullptr) {
     std::fprintf(stderr, "[vfo-station] cannot write %s\n", options_.latency_report.c_str());
@@ -173,8 +187,11 @@ void StationDriver::write_latency_report() const {
   }
   std::fprintf(f,
                "{\"what\": \"station receive -> command published\", \"count\": %zu, "
-               "\"median_s\": %.9g, \"p99_s\": %.9g, \"max_s\": %.9g}\n",
-               s.count, s.median, s.p99, s.max);
+               "\"median_s\": %.9g, \"p99_s\": %.9g, \"max_s\": %.9g, "
+               "\"socket_what\": \"kernel receive timestamp (SO_TIMESTAMP) -> command published\", "
+               "\"socket_count\": %zu, \"socket_median_s\": %.9g, \"socket_p99_s\": %.9g, "
+               "\"socket_max_s\": %.9g}\n",
+               s.count, s.median, s.p99, s.max, k.count, k.median, k.p99, k.max);
   std::fclose(f);
 }
 

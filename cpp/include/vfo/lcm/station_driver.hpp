@@ -68,6 +68,9 @@ class StationDriver {
   _lcm_t* lcm_ = nullptr;
   std::vector<std::uint8_t> buffer_;  // encode buffer, sized once
   std::vector<double> latencies_;     // reserved once
+  // Kernel arrival of the frame's datagram → command published: unlike latencies_ it includes
+  // LCM's hand-over from its receive thread to the handle loop (telemetry only) [s].
+  std::vector<double> socket_latencies_;
   double last_print_ = 0.0;
   std::int64_t last_print_frames_ = 0;
 };
