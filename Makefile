@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(VENV)/bin/pip
 APT_PACKAGES := build-essential cmake pkg-config libeigen3-dev libgtest-dev libgmock-dev \
-                libglib2.0-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev iproute2 python3-venv clang
+                libglib2.0-dev libsodium-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev iproute2 python3-venv clang
 CPP_BUILD := build/cpp
 SAN_BUILD := build/sanitize
 FUZZ_BUILD := build/fuzz

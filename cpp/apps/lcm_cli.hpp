@@ -1,6 +1,6 @@
 #pragma once
 // The command-line options vfo-station and vfo-robot-sim share: the experiment TOML, the LCM URL
-// and channels, the status line and the latency report. Each program adds them with
+// and channels, the key of authenticated LCM, the status line and the latency report. Each program adds them with
 // add_lcm_options() and lays them over the TOML's [lcm] section with apply_lcm_options().
 
 #include <cstdio>
@@ -22,14 +22,15 @@ struct LcmCliOptions {
   std::string url;
   std::string vision_channel;
   std::string command_channel;
-  std::string status_channel;           // station only
+  std::string status_channel;           // station: out; robot: in (the station's heartbeat)
   std::string station_command_channel;  // station only
   std::string wheel_state_channel;      // robot only
+  std::string key_file;                 // authenticated LCM (vfo/lcm/auth.hpp)
   std::string latency_report;           // JSON written here on exit
   bool quiet = false;                   // no status line
 };
 
-/// Adds --config, --url, the channel options of `role`, --latency-report and -q/--quiet.
+/// Adds --config, --url, the channel options of `role`, --key-file, --latency-report and -q/--quiet.
 inline void add_lcm_options(CLI::App& app, LcmCliOptions& options, LcmRole role) {
   const bool station = role == LcmRole::kStation;
   const LcmConfig defaults{};
@@ -53,7 +54,12 @@ inline void add_lcm_options(CLI::App& app, LcmCliOptions& options, LcmRole role)
   } else {
     channel("--wheel-state-channel", options.wheel_state_channel, "wheel states out",
             defaults.wheel_state_channel);
+    channel("--status-channel", options.status_channel, "station status in (its heartbeat)",
+            defaults.status_channel);
   }
+  app.add_option("--key-file", options.key_file,
+                 "authenticated LCM: file of >= 32 raw key bytes; every message sealed and verified "
+                 "(default from [lcm] key_file; none: off)");
   app.add_option("--latency-report", options.latency_report,
                  station ? "write latency statistics (JSON) here on exit"
                          : "write frame→command round-trip statistics (JSON) here on exit");
@@ -82,7 +88,8 @@ inline void apply_lcm_options(const LcmCliOptions& options, LcmConfig& config) {
         std::pair{&options.command_channel, &config.command_channel},
         std::pair{&options.status_channel, &config.status_channel},
         std::pair{&options.station_command_channel, &config.station_command_channel},
-        std::pair{&options.wheel_state_channel, &config.wheel_state_channel}}) {
+        std::pair{&options.wheel_state_channel, &config.wheel_state_channel},
+        std::pair{&options.key_file, &config.key_file}}) {
     if (!given->empty()) *field = *given;
   }
 }

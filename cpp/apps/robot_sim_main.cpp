@@ -12,6 +12,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 
 #include "lcm_cli.hpp"
 #include "vfo/config/experiment_config.hpp"
+#include "vfo/lcm/auth.hpp"
 #include "vfo/lcm/channels.hpp"
 #include "vfo/lcm/clock.hpp"
 #include "vfo/lcm/robot_sim_core.hpp"
@@ -31,9 +33,37 @@ void on_signal(int) { g_stop = 1; }
 
 constexpr int kBufferSize = 4096;  // larger than every vfo_lcm message
 
-void on_command(const lcm_recv_buf_t* rbuf, const char*, void* user) {
-  const int size = static_cast<int>(std::min<std::uint32_t>(rbuf->data_size, INT_MAX));
-  static_cast<vfo::RobotSimCore*>(user)->handle_command(rbuf->data, size, vfo::monotonic_seconds());
+/// What the LCM handlers need: the core and, with authenticated LCM, the verifier.
+struct Receiver {
+  vfo::RobotSimCore* robot = nullptr;
+  std::optional<vfo::LcmVerifier> verifier;
+
+  /// Verifies in place (data, size become the message inside the envelope); false: rejected.
+  bool accept(const char* channel, const void*& data, int& size) {
+    if (!verifier) return true;
+    const std::uint8_t* payload = nullptr;
+    int payload_size = 0;
+    const vfo::AuthResult r = verifier->verify(channel, data, size, payload, payload_size);
+    robot->set_auth_counters(verifier->counters());
+    if (r != vfo::AuthResult::kOk) return false;
+    data = payload;
+    size = payload_size;
+    return true;
+  }
+};
+
+void on_command(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
+  auto* receiver = static_cast<Receiver*>(user);
+  int size = static_cast<int>(std::min<std::uint32_t>(rbuf->data_size, INT_MAX));
+  const void* data = rbuf->data;
+  if (receiver->accept(channel, data, size)) receiver->robot->handle_command(data, size, vfo::monotonic_seconds());
+}
+
+void on_status(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
+  auto* receiver = static_cast<Receiver*>(user);
+  int size = static_cast<int>(std::min<std::uint32_t>(rbuf->data_size, INT_MAX));
+  const void* data = rbuf->data;
+  if (receiver->accept(channel, data, size)) receiver->robot->handle_status(data, size, vfo::monotonic_seconds());
 }
 
 /// "START:DURATION" [s of simulated time]; the values are validated by RobotSimCore.
@@ -52,8 +82,9 @@ void handle_for(lcm_t* lcm, double seconds) {
 }
 
 template <typename Msg>
-void publish(lcm_t* lcm, const std::string& channel, const Msg& msg, std::vector<std::uint8_t>& buffer) {
-  const int n = msg.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
+void publish(lcm_t* lcm, const std::string& channel, const Msg& msg, vfo::LcmSigner* signer,
+             std::vector<std::uint8_t>& buffer) {
+  const int n = vfo::encode_message(msg, signer, channel.c_str(), buffer.data(), static_cast<int>(buffer.size()));
   if (n > 0) lcm_publish(lcm, channel.c_str(), buffer.data(), static_cast<unsigned>(n));
 }
 
@@ -65,7 +96,7 @@ int main(int argc, char** argv) {
   vfo::cli::LcmCliOptions lcm_options;
   vfo::cli::add_lcm_options(app, lcm_options, vfo::cli::LcmRole::kRobot);
   std::string ground;
-  double command_timeout_ms = 100.0, lockstep_wait_ms = 1000.0, speed = 1.0;
+  double command_timeout_ms = 100.0, lockstep_wait_ms = 1000.0, speed = 1.0, heartbeat_timeout_ms = 500.0;
   std::vector<double> offset;
   std::vector<std::string> blackouts;
   std::int64_t seed = -1, start_utime = -1;
@@ -83,6 +114,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--command-timeout-ms", command_timeout_ms,
                  "board watchdog: no command for this long stops the wheels [ms]")->capture_default_str();
+  app.add_option("--heartbeat-timeout-ms", heartbeat_timeout_ms,
+                 "no station status for this long, once one arrived, stops the wheels [ms]")->capture_default_str();
   app.add_option("--blackout", blackouts, "START:DURATION [s]: the camera publishes nothing then (repeatable)");
   app.add_option("--start-utime", start_utime, "utime of the first exposure [us] (default: wall clock)");
   if (const int rc = vfo::cli::parse_command_line(app, argc, argv, "vfo-robot-sim"); rc >= 0) return rc;
@@ -102,7 +135,7 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--speed must be in [0.001, 1000] (0 too with --lockstep), got " +
                                   std::to_string(speed));
     }
-    vfo::validate_channels({{"command_channel", lc.command_channel}},
+    vfo::validate_channels({{"command_channel", lc.command_channel}, {"status_channel", lc.status_channel}},
                            {{"vision_channel", lc.vision_channel},
                             {"wheel_state_channel", lc.wheel_state_channel}});
     if (!lcm_options.latency_report.empty()) {
@@ -110,44 +143,70 @@ int main(int argc, char** argv) {
     }
     params.command_timeout = 1e-3 * command_timeout_ms;
     params.lockstep_wait = 1e-3 * lockstep_wait_ms;
+    params.heartbeat_timeout = 1e-3 * heartbeat_timeout_ms;
     for (const auto& b : blackouts) params.blackouts.push_back(parse_blackout(b));
     params.start_utime = start_utime >= 0 ? start_utime : vfo::realtime_utime();
     vfo::RobotSimCore robot(*vfo::make_trajectory(config.trajectory), ex, params);
+    Receiver receiver;
+    receiver.robot = &robot;
+    std::optional<vfo::LcmSigner> signer;
+    if (!lc.key_file.empty()) {
+      const vfo::LcmAuthKey key = vfo::load_lcm_key(lc.key_file);
+      signer.emplace(key);
+      receiver.verifier.emplace(key);
+      robot.set_auth_counters(receiver.verifier->counters());
+    }
+    vfo::LcmSigner* const sign = signer ? &*signer : nullptr;
 
     lcm = lcm_create(lc.url.c_str());
     if (lcm == nullptr) throw std::runtime_error("LCM: cannot open URL '" + lc.url + "'");
-    if (lcm_subscribe(lcm, lc.command_channel.c_str(), &on_command, &robot) == nullptr) {
-      throw std::runtime_error("LCM: cannot subscribe to '" + lc.command_channel + "'");
+    for (const auto& [channel, handler] : {std::pair{&lc.command_channel, &on_command},
+                                           std::pair{&lc.status_channel, &on_status}}) {
+      if (lcm_subscribe(lcm, channel->c_str(), handler, &receiver) == nullptr) {
+        throw std::runtime_error("LCM: cannot subscribe to '" + *channel + "'");
+      }
     }
 
     struct sigaction sa {};
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaction(sig, &sa, nullptr);
 
     std::vector<std::uint8_t> buffer(kBufferSize);
-    std::fprintf(stderr, "[vfo-robot-sim] %s: %s -> %s, ground %s, %s\n", lc.url.c_str(),
+    std::fprintf(stderr, "[vfo-robot-sim] %s: %s -> %s, ground %s, %s%s\n", lc.url.c_str(),
                  lc.command_channel.c_str(), lc.vision_channel.c_str(), ex.ground.name.c_str(),
-                 params.lockstep ? "lock-step" : "real time");
+                 params.lockstep ? "lock-step" : "real time", sign != nullptr ? ", authenticated LCM" : "");
     const double tick = speed > 0.0 ? robot.period() / speed : 0.0;  // [s] wall time per frame
     double next_tick = vfo::monotonic_seconds();
     robot.check_watchdog(next_tick);  // the command timeout counts from now
     double last_print = next_tick;
+    std::int64_t seen_losses = 0;  // heartbeat losses already printed
     const auto print_status = [&](double t) {
       const Eigen::Vector3d q = robot.plant().pose();
       const vfo::RobotSimCounters& c = robot.counters();
+      char auth[160] = "";
+      if (c.authenticated) {
+        std::snprintf(auth, sizeof auth,
+                      " | auth ok %lld, rejected %lld (none %lld, cut %lld, key %lld, tag %lld, replay %lld)",
+                      static_cast<long long>(c.auth.accepted), static_cast<long long>(c.auth.rejected()),
+                      static_cast<long long>(c.auth.unauthenticated), static_cast<long long>(c.auth.truncated),
+                      static_cast<long long>(c.auth.wrong_key), static_cast<long long>(c.auth.bad_tag),
+                      static_cast<long long>(c.auth.replayed));
+      }
       std::fprintf(stderr,
-                   "[vfo-robot-sim] t %.2f s | frames %lld | commands %lld (bad %lld) | timeouts %lld%s | "
+                   "[vfo-robot-sim] t %.2f s | frames %lld | commands %lld (bad %lld, non-finite %lld, "
+                   "clamped %lld) | timeouts %lld%s | heartbeat losses %lld%s (refused %lld)%s | "
                    "q [%.3f %.3f %.3f]\n",
                    t, static_cast<long long>(c.frames_published),
                    static_cast<long long>(c.commands_received), static_cast<long long>(c.bad_commands),
+                   static_cast<long long>(c.nonfinite_commands), static_cast<long long>(c.clamped_commands),
                    static_cast<long long>(c.command_timeouts), robot.watchdog_stopped() ? " STOPPED" : "",
-                   q[0], q[1], q[2]);
+                   static_cast<long long>(c.heartbeat_losses), robot.heartbeat_lost() ? " LOST" : "",
+                   static_cast<long long>(c.commands_without_heartbeat), auth, q[0], q[1], q[2]);
     };
     while (g_stop == 0 && !robot.finished()) {
-      if (robot.capture(vfo::monotonic_seconds())) publish(lcm, lc.vision_channel, robot.vision_pose(), buffer);
-      publish(lcm, lc.wheel_state_channel, robot.wheel_state(), buffer);
+      if (robot.capture(vfo::monotonic_seconds())) publish(lcm, lc.vision_channel, robot.vision_pose(), sign, buffer);
+      publish(lcm, lc.wheel_state_channel, robot.wheel_state(), sign, buffer);
       if (params.lockstep) {
         for (double now = vfo::monotonic_seconds(); g_stop == 0 && robot.waiting(now);
              now = vfo::monotonic_seconds()) {
@@ -176,6 +235,12 @@ int main(int argc, char** argv) {
       const double now = vfo::monotonic_seconds();
       // Checked every frame against the wall clock, so a line comes about once a second at any
       // --speed, 0 (unpaced lock-step) included.
+      if (!lcm_options.quiet && robot.counters().heartbeat_losses > seen_losses) {
+        seen_losses = robot.counters().heartbeat_losses;
+        std::fprintf(stderr, "[vfo-robot-sim] t %.2f s: no station heartbeat on %s for %.3f s: wheels stopped "
+                     "(loss %lld)\n", t, lc.status_channel.c_str(), params.heartbeat_timeout,
+                     static_cast<long long>(seen_losses));
+      }
       if (!lcm_options.quiet && now - last_print >= 1.0) {
         print_status(t);
         last_print = now;

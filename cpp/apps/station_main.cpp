@@ -57,12 +57,13 @@ int main(int argc, char** argv) {
     struct sigaction sa {};
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-    std::fprintf(stderr, "[vfo-station] %s: %s -> %s, status %s, commands %s, watchdog %.3f s%s\n",
+    // SIGHUP (terminal gone) and SIGQUIT end the station like SIGINT: with a stop command.
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaction(sig, &sa, nullptr);
+    std::fprintf(stderr, "[vfo-station] %s: %s -> %s, status %s, commands %s, watchdog %.3f s%s%s\n",
                  lcm.url.c_str(), lcm.vision_channel.c_str(), lcm.command_channel.c_str(),
                  lcm.status_channel.c_str(), lcm.station_command_channel.c_str(),
-                 station.watchdog_timeout, wait_start ? ", waiting for START" : "");
+                 station.watchdog_timeout, wait_start ? ", waiting for START" : "",
+                 lcm.key_file.empty() ? "" : ", authenticated LCM");
     return driver.run(g_stop);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vfo-station: %s\n", e.what());

@@ -97,6 +97,7 @@ void bind_config(py::module_& m) {
       .field("station_command_channel", &LcmConfig::station_command_channel)
       .field("wheel_state_channel", &LcmConfig::wheel_state_channel)
       .field("watchdog_timeout", &LcmConfig::watchdog_timeout, "[s]")
+      .field("key_file", &LcmConfig::key_file)
       .validator([](const LcmConfig& c) { require_positive("LcmConfig.watchdog_timeout", c.watchdog_timeout); })
       .done();
 

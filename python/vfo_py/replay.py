@@ -11,6 +11,9 @@ configuration's identity is checked against the hash the station published. The 
 statuses become a :class:`vfo_py.trace.Trace`, so ``vfo replay LOG --out DIR`` draws the same
 figures and writes the same table as an experiment (signals only a simulation knows, such as the
 true skid-slip, are NaN).
+
+A log of an authenticated run (``[lcm] key_file``; :mod:`vfo_py.lcm_auth`) needs its key: every
+vfo message is verified as the live programs did, and only those that verify are replayed.
 """
 
 from __future__ import annotations
@@ -77,6 +80,8 @@ class ReplayResult:
     latency_samples: list[float] = dataclasses.field(default_factory=list, repr=False)
     runs: list["ReplayResult"] = dataclasses.field(default_factory=list, repr=False)
     truncated: bool = False
+    #: Authenticated log: the verifier's counts (``ok`` and each rejection); None: a plain log.
+    auth: dict[str, int] | None = None
 
     @property
     def config_matches(self) -> bool:
@@ -95,6 +100,9 @@ class ReplayResult:
 
     def summary(self) -> str:
         lines = [self._summary()]
+        if self.auth is not None:
+            rejected = ", ".join(f"{k.replace('_', ' ')} {v}" for k, v in self.auth.items() if k != "ok")
+            lines.append(f"authenticated log: {self.auth['ok']} messages verified; rejected: {rejected}")
         if len(self.runs) > 1 or self.truncated:
             lines.append(f"{len(self.runs)} station run(s) in the log"
                          + (", its last event truncated (left out)" if self.truncated else ""))
@@ -170,6 +178,39 @@ def _decode(kind: Any, data: bytes) -> Any:
         return None
 
 
+def _authenticate(events: list[tuple[str, bytes]], ch: dict[str, str], key_file: str | Path | None,
+                  path: Path) -> tuple[list[tuple[str, bytes]], dict[str, int] | None]:
+    """The events as the live programs saw them: for a log of an authenticated run, the vfo
+    messages that verify with ``key_file``, unwrapped (the others left out, counted); a plain log
+    as it is.
+
+    Raises:
+        ValueError: the log is authenticated and no key was given, or none of its messages
+            verifies with the key given, or a bad key file.
+    """
+    from vfo_py import lcm_auth
+
+    vfo_channels = set(ch.values())
+    sealed = sum(1 for c, d in events if c in vfo_channels and lcm_auth.is_sealed(d))
+    if not sealed:
+        return events, None
+    if not key_file:
+        raise ValueError(f"{path}: the log is authenticated ({sealed} sealed vfo messages) and no key was given: "
+                         "pass --key-file (or a --config whose [lcm] key_file is set)")
+    verifier = lcm_auth.Verifier(lcm_auth.load_key(key_file))
+    kept = []
+    for channel, data in events:
+        if channel in vfo_channels:
+            _, data = verifier.verify(channel, data)
+            if data is None:
+                continue
+        kept.append((channel, data))
+    if verifier.counts["ok"] == 0:
+        raise ValueError(f"{path}: none of the log's {sealed} sealed vfo messages verifies with key_file "
+                         f"'{key_file}' (rejected: {verifier.counts}); is it the run's key?")
+    return kept, dict(verifier.counts)
+
+
 def _segment_runs(events: list[tuple[str, bytes]], ch: dict[str, str]) -> list[int]:
     """Event indices where each station run begins: the first station message (command or status),
     and every message whose counters went backwards (a restarted station counts from zero)."""
@@ -204,7 +245,7 @@ def _segment_runs(events: list[tuple[str, bytes]], ch: dict[str, str]) -> list[i
 
 
 def replay(*, log_path: str | Path, config: str | Path | None = None,
-           channels: dict[str, str] | None = None) -> ReplayResult:
+           channels: dict[str, str] | None = None, key_file: str | Path | None = None) -> ReplayResult:
     """Re-runs the station on the log at ``log_path`` and compares its wheel commands.
 
     The log may hold several station runs (a station restarted, or started after the logger and
@@ -216,9 +257,11 @@ def replay(*, log_path: str | Path, config: str | Path | None = None,
         log_path: an ``lcm-logger`` log of a vfo-station run.
         config: the TOML file the station ran with (None: the built-in defaults).
         channels: channel names overriding :data:`DEFAULT_CHANNELS` (keys as there).
+        key_file: the key of an authenticated run (default: ``config``'s ``[lcm] key_file``).
 
     Raises:
-        ValueError: the log has no vfo status message (not a station log), or a bad config.
+        ValueError: the log has no vfo status message (not a station log), a bad config, or an
+            authenticated log without its key.
         FileNotFoundError: no such log.
     """
     import vfo_lcm
@@ -228,6 +271,11 @@ def replay(*, log_path: str | Path, config: str | Path | None = None,
     if not path.is_file():
         raise FileNotFoundError(f"no LCM log at {path}")
     events, truncated = _read_events(path)
+    if not key_file and config is not None:
+        from vfo_py import config as config_io
+
+        key_file = config_io.load(config).lcm.key_file
+    events, auth = _authenticate(events, ch, key_file, path)
     if not any(c == ch["status"] and _decode(vfo_lcm.vfo_status_t, d) is not None for c, d in events):
         raise ValueError(f"{path}: no {ch['status']} message decodes as vfo_status_t; not a vfo-station log")
     starts = _segment_runs(events, ch)
@@ -239,7 +287,9 @@ def replay(*, log_path: str | Path, config: str | Path | None = None,
             runs.append(run)
     if not runs:
         raise ValueError(f"{path}: no {ch['status']} message decodes as vfo_status_t; not a vfo-station log")
-    return _combine(runs, truncated=truncated)
+    result = _combine(runs, truncated=truncated)
+    result.auth = auth
+    return result
 
 
 def _replay_run(events: list[tuple[str, bytes]], begin: int, end: int, ch: dict[str, str],
@@ -357,14 +407,18 @@ def _combine(runs: list[ReplayResult], *, truncated: bool) -> ReplayResult:
     )
 
 
-def vision_frames(*, log_path: str | Path, channel: str | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def vision_frames(*, log_path: str | Path, channel: str | None = None,
+                  key_file: str | Path | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The vision frames of a log as the station accepts them: times [s] (utime, from the first
     frame's, so that the period stays exact), poses
     (N, 3) [θ, x, y] (NaN where invalid) and the valid flags. Messages that do not decode, a valid
     frame with a non-finite pose, and frames that do not advance utime are left out.
 
+    An authenticated log's frames are verified with ``key_file`` (those that fail are left out).
+
     Raises:
         FileNotFoundError: no such log.
+        ValueError: an authenticated log and no ``key_file``.
     """
     import lcm
 
@@ -377,11 +431,12 @@ def vision_frames(*, log_path: str | Path, channel: str | None = None) -> tuple[
     rows: list[tuple[float, float, float, float, bool]] = []
     first_utime = last_utime = None
     log = lcm.EventLog(str(path), "r")
-    for ev in log:
-        if ev.channel != channel:
-            continue
+    events = [(ev.channel, ev.data) for ev in log if ev.channel == channel]
+    log.close()
+    events, _ = _authenticate(events, {"vision": channel}, key_file, path)
+    for _, data in events:
         try:
-            f = vfo_lcm.vision_pose_t.decode(ev.data)
+            f = vfo_lcm.vision_pose_t.decode(data)
         except ValueError:
             continue
         pose = (f.theta, f.x, f.y)
@@ -391,7 +446,6 @@ def vision_frames(*, log_path: str | Path, channel: str | None = None) -> tuple[
         last_utime = f.utime
         first_utime = f.utime if first_utime is None else first_utime
         rows.append((1e-6 * (f.utime - first_utime), *(pose if valid else (math.nan,) * 3), valid))
-    log.close()
     table = np.array(rows, dtype=float).reshape(-1, 5)
     return table[:, 0], table[:, 1:4], table[:, 4].astype(bool)
 
@@ -437,12 +491,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--out", default=None, help="write the experiment figures and table here")
     parser.add_argument("--ground", default="log", help="label of the figures (e.g. A)")
     parser.add_argument("--rerun", default=None, metavar="FILE.rrd", help="write the recorded run as a Rerun recording")
+    parser.add_argument("--key-file", default=None,
+                        help="key of an authenticated run (default: the --config's [lcm] key_file)")
     for key, default in DEFAULT_CHANNELS.items():
         parser.add_argument(f"--{key.replace('_', '-')}-channel", dest=f"ch_{key}", default=default,
                             help=f"{key.replace('_', ' ')} channel in the log (default {default})")
     args = parser.parse_args(argv)
     try:
-        result = replay(log_path=args.log, config=args.config,
+        result = replay(log_path=args.log, config=args.config, key_file=args.key_file,
                         channels={k: getattr(args, f"ch_{k}") for k in DEFAULT_CHANNELS})
     except (ValueError, FileNotFoundError) as err:
         print(f"vfo replay: error: {err}", file=sys.stderr)

@@ -29,6 +29,9 @@ exists: the robot publishes frame k only after the command for frame k − 1 and
 frame period of wall time. The switch is one frame late only if the schedule takes longer than
 that to answer; every status says which state the frame ran with, and the schedule counts such
 late frames (``late_frames``) so a run reports it.
+
+Authenticated LCM (``--key-file`` or ``[lcm] key_file``; :mod:`vfo_py.lcm_auth`): the commands
+are sealed, and ``vfo schedule`` acts only on statuses whose envelope verifies.
 """
 
 from __future__ import annotations
@@ -82,11 +85,21 @@ def encode(command: str | int) -> bytes:
     return msg.encode()
 
 
-def publish(*, command: str | int, url: str = DEFAULT_URL, channel: str = DEFAULT_CHANNEL) -> None:
-    """Publishes one operator command on ``channel``."""
+def publish(*, command: str | int, url: str = DEFAULT_URL, channel: str = DEFAULT_CHANNEL,
+            key_file: str | Path | None = None) -> None:
+    """Publishes one operator command on ``channel`` (sealed with the key in ``key_file``, if
+    given).
+
+    Raises:
+        ValueError: a bad key file.
+    """
     import lcm
 
-    lcm.LCM(url).publish(channel, encode(command))
+    from vfo_py import lcm_auth
+
+    key = lcm_auth.key_from(key_file)
+    data = encode(command)
+    lcm.LCM(url).publish(channel, lcm_auth.Signer(key).seal(channel, data) if key else data)
 
 
 class Schedule:
@@ -176,7 +189,8 @@ class ScheduleResult:
 
 def run_schedule(*, config: Any, url: str | None = None, station_command_channel: str | None = None,
                  status_channel: str | None = None, stop_at_end: bool = True, start_timeout: float = 30.0,
-                 idle_timeout: float = 10.0, started: Any = None) -> ScheduleResult:
+                 idle_timeout: float = 10.0, started: Any = None,
+                 key_file: str | Path | None = None) -> ScheduleResult:
     """Drives a ``--wait-start`` station through ``config``'s schedule (see the module doc).
 
     Args:
@@ -186,12 +200,16 @@ def run_schedule(*, config: Any, url: str | None = None, station_command_channel
         start_timeout: give up [s] when the station publishes no status.
         idle_timeout: give up [s] when no new frame is answered for this long once started.
         started: called once the station has answered START (e.g. to start the robot).
+        key_file: authenticated LCM (default: the config's ``[lcm] key_file``; empty: off).
     Raises:
         TimeoutError: no status from the station within ``start_timeout``.
+        ValueError: a bad key file.
     """
     import lcm
 
     import vfo_lcm
+
+    from vfo_py import lcm_auth
 
     if isinstance(config, (str, Path)):
         from vfo_py import config as config_io
@@ -200,12 +218,23 @@ def run_schedule(*, config: Any, url: str | None = None, station_command_channel
     url = url or config.lcm.url
     cmd_ch = station_command_channel or config.lcm.station_command_channel
     schedule = Schedule(config.experiment.schedule, 1.0 / config.experiment.sensor.rate, stop_at_end=stop_at_end)
+    key = lcm_auth.key_from(key_file or config.lcm.key_file)
+    signer = lcm_auth.Signer(key) if key else None
+    verifier = lcm_auth.Verifier(key) if key else None
     lc = lcm.LCM(url)
+
+    def send(command: str) -> None:
+        data = encode(command)
+        lc.publish(cmd_ch, signer.seal(cmd_ch, data) if signer else data)
 
     status_ch = status_channel or config.lcm.status_channel
     seen = {"alive": False, "initial_sent": False}
 
-    def on_status(_channel: str, data: bytes) -> None:
+    def on_status(channel: str, data: bytes) -> None:
+        if verifier is not None:
+            _, data = verifier.verify(channel, data)
+            if data is None:
+                return
         try:
             status = vfo_lcm.vfo_status_t.decode(data)
         except ValueError:
@@ -213,7 +242,7 @@ def run_schedule(*, config: Any, url: str | None = None, station_command_channel
         seen["alive"] = True
         if seen["initial_sent"]:
             for command in schedule.on_status(status):
-                lc.publish(cmd_ch, encode(command))  # at once: the next frame must not overtake it
+                send(command)  # at once: the next frame must not overtake it
 
     sub = lc.subscribe(status_ch, on_status)
     sub.set_queue_capacity(4096)
@@ -226,7 +255,7 @@ def run_schedule(*, config: Any, url: str | None = None, station_command_channel
                                f"(is it running on {url}?)")
         lc.handle_timeout(50)
     for command in schedule.initial():
-        lc.publish(cmd_ch, encode(command))
+        send(command)
     seen["initial_sent"] = True
     if started is not None:
         started()
@@ -248,10 +277,15 @@ def add_cmd_arguments(parser: argparse.ArgumentParser) -> None:
                         "comp-on / comp-off: skid-slip compensation on / off")
     parser.add_argument("--url", default=DEFAULT_URL, help=f"LCM URL (default {DEFAULT_URL})")
     parser.add_argument("--channel", default=DEFAULT_CHANNEL, help=f"command channel (default {DEFAULT_CHANNEL})")
+    parser.add_argument("--key-file", default=None, help="authenticated LCM: seal the command with this key")
 
 
 def run_cmd(args: argparse.Namespace) -> int:
-    publish(command=args.command, url=args.url, channel=args.channel)
+    try:
+        publish(command=args.command, url=args.url, channel=args.channel, key_file=args.key_file)
+    except ValueError as err:
+        print(f"vfo cmd: error: {err}", file=sys.stderr)
+        return 2
     print(f"sent {args.command} on {args.channel}")
     return 0
 
@@ -265,6 +299,8 @@ def add_schedule_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-stop", action="store_true", help="do not send STOP after the last frame")
     parser.add_argument("--start-timeout", type=float, default=30.0, metavar="S",
                         help="give up when no station status arrives within S seconds")
+    parser.add_argument("--key-file", default=None,
+                        help="authenticated LCM: this key (default: the config's [lcm] key_file)")
 
 
 def run_schedule_args(args: argparse.Namespace) -> int:
@@ -275,10 +311,13 @@ def run_schedule_args(args: argparse.Namespace) -> int:
         result = run_schedule(config=cfg, url=args.url, station_command_channel=args.channel,
                               status_channel=args.status_channel, stop_at_end=not args.no_stop,
                               start_timeout=args.start_timeout,
-                              started=lambda: print("station started", flush=True))
+                              started=lambda: print("station started", flush=True), key_file=args.key_file)
     except TimeoutError as err:
         print(f"vfo schedule: error: {err}", file=sys.stderr)
         return 1
+    except ValueError as err:
+        print(f"vfo schedule: error: {err}", file=sys.stderr)
+        return 2
     print(result.summary(), flush=True)
     return 0 if result.completed else 1
 

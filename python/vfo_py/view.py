@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 import signal
+import sys
 import time
 from pathlib import Path
 from typing import Any, Sequence
@@ -137,14 +138,21 @@ class LiveLogger:
     ``bad`` and skipped. The paths are re-sent once every ``path_period`` seconds of frame time.
     """
 
-    def __init__(self, recording: Any, *, channels: dict[str, str] | None = None, path_period: float = 0.5):
+    def __init__(self, recording: Any, *, channels: dict[str, str] | None = None, path_period: float = 0.5,
+                 key: Any = None):
+        from vfo_py import lcm_auth
         from vfo_py.replay import DEFAULT_CHANNELS
 
+        # Authenticated LCM (a vfo_py.lcm_auth.Key): only verified messages are shown, the others
+        # counted in ``rejected``.
+        self.verifier = lcm_auth.Verifier(key) if key is not None else None
         self.rr = _rerun()
         self.rec = recording
         self.channels = {**DEFAULT_CHANNELS, **(channels or {})}
         self.path_period = path_period
         self.counts = {"status": 0, "command": 0, "vision": 0, "bad": 0}
+        if self.verifier is not None:
+            self.counts["rejected"] = 0
         self._utime0: int | None = None
         self._ref: list[tuple[float, float]] = []
         self._robot: list[tuple[float, float]] = []
@@ -170,6 +178,11 @@ class LiveLogger:
         if channel not in kinds:
             return
         kind, msg_type = kinds[channel]
+        if self.verifier is not None:
+            _, data = self.verifier.verify(channel, data)
+            if data is None:
+                self.counts["rejected"] += 1
+                return
         try:
             msg = msg_type.decode(data)
         except (ValueError, IndexError, TypeError):  # fingerprint mismatch or short message
@@ -236,13 +249,15 @@ class LiveLogger:
 
 
 def run_live(*, url: str, recording: Any, duration: float | None = None,
-             channels: dict[str, str] | None = None) -> LiveLogger:
+             channels: dict[str, str] | None = None, key_file: str | Path | None = None) -> LiveLogger:
     """Subscribes to the station's channels on ``url`` and logs every message until
     ``duration`` seconds of wall time have passed or SIGINT/SIGTERM (then the recording is
-    flushed and complete)."""
+    flushed and complete). With ``key_file`` only authenticated messages are logged."""
     import lcm
 
-    live = LiveLogger(recording, channels=channels)
+    from vfo_py import lcm_auth
+
+    live = LiveLogger(recording, channels=channels, key=lcm_auth.key_from(key_file))
     lc = lcm.LCM(url)
     for role in ("status", "command", "vision"):
         sub = lc.subscribe(live.channels[role], live.handle)
@@ -293,14 +308,24 @@ def add_arguments(parser: Any, default_url: str, channels: dict[str, str]) -> No
     for role in ("status", "command", "vision"):
         parser.add_argument(f"--{role}-channel", dest=f"ch_{role}", default=channels[role],
                             help=f"channel of the station's {role} messages (default {channels[role]})")
+    parser.add_argument("--key-file", default=None, help="authenticated LCM: show only messages sealed with this key")
 
 
 def run_args(args: Any) -> int:
     """Runs ``vfo view`` with parsed options; prints the message counts."""
+    from vfo_py import lcm_auth
+
+    try:
+        lcm_auth.key_from(args.key_file)  # a bad key file: one line before any window opens
+    except ValueError as err:
+        print(f"vfo view: error: {err}", file=sys.stderr)
+        return 2
     rec = new_recording(name="vfo-station", save=args.save, spawn=args.save is None)
     live = run_live(url=args.url, recording=rec, duration=args.duration,
-                    channels={role: getattr(args, f"ch_{role}") for role in ("status", "command", "vision")})
+                    channels={role: getattr(args, f"ch_{role}") for role in ("status", "command", "vision")},
+                    key_file=args.key_file)
     c = live.counts
     print(f"logged {c['status']} status, {c['command']} command, {c['vision']} vision messages "
-          f"({c['bad']} undecodable)" + (f" to {args.save}" if args.save else ""))
+          f"({c['bad']} undecodable" + (f", {c['rejected']} rejected by authentication" if args.key_file else "")
+          + ")" + (f" to {args.save}" if args.save else ""))
     return 0

@@ -197,6 +197,8 @@ template <typename V> void visit(V& v, LcmConfig& p) {
     "operator commands START, STOP, COMPENSATION_ON/OFF");
   v("wheel_state_channel", p.wheel_state_channel, "-", "wheel states, robot → station");
   v("watchdog_timeout", p.watchdog_timeout, "s", "no valid frame for this long: zero command, FAULT");
+  v("key_file", p.key_file, "-",
+    "authenticated LCM: file of ≥ 32 raw key bytes (HMAC-SHA256 on every message); empty: off");
 }
 
 template <typename V> void visit(V& v, StationGuardParams& p) {

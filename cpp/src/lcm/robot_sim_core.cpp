@@ -1,5 +1,6 @@
 #include "vfo/lcm/robot_sim_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -16,6 +17,7 @@ namespace {
 const RobotSimParams& validated(const RobotSimParams& p) {
   require_in_range("RobotSimParams.command_timeout", p.command_timeout, 1e-3, kMaxSimSeconds);
   require_in_range("RobotSimParams.lockstep_wait", p.lockstep_wait, 1e-3, kMaxSimSeconds);
+  require_in_range("RobotSimParams.heartbeat_timeout", p.heartbeat_timeout, 1e-3, kMaxSimSeconds);
   require_in_range("RobotSimParams.duration", p.duration, 0.0, kMaxSimSeconds);
   for (std::size_t i = 0; i < p.blackouts.size(); ++i) {
     const std::string name = "RobotSimParams.blackouts[" + std::to_string(i) + "]";
@@ -38,7 +40,10 @@ RobotSimCore::RobotSimCore(const Trajectory& trajectory, const ExperimentParams&
       plant_(experiment.robot, experiment.ground),
       sensor_(experiment.sensor),
       period_(sensor_.period()),
-      last_command_now_(std::numeric_limits<double>::quiet_NaN()) {
+      last_command_now_(std::numeric_limits<double>::quiet_NaN()),
+      omega_max_(experiment.loop.wheels.omega_max),
+      last_heartbeat_now_(std::numeric_limits<double>::quiet_NaN()) {
+  require_positive("wheels.omega_max [rad/s]", omega_max_);
   reset_plant_at_start(plant_, trajectory, experiment.schedule);
   plant_.set_wheel_command(0.0, 0.0);
   publish_sequence_.fill(-1);
@@ -107,9 +112,17 @@ bool RobotSimCore::handle_wheel_command(const vfo_lcm::mtv3_wheel_cmd_t& command
                                         double now) noexcept {
   if (!std::isfinite(command.omega_left) || !std::isfinite(command.omega_right)) {
     ++counters_.bad_commands;
+    ++counters_.nonfinite_commands;
     return false;
   }
-  plant_.set_wheel_command(command.omega_left, command.omega_right);
+  if (heartbeat_lost_) {
+    ++counters_.commands_without_heartbeat;
+    return false;
+  }
+  const double left = std::clamp(command.omega_left, -omega_max_, omega_max_);
+  const double right = std::clamp(command.omega_right, -omega_max_, omega_max_);
+  if (left != command.omega_left || right != command.omega_right) ++counters_.clamped_commands;
+  plant_.set_wheel_command(left, right);
   last_command_now_ = now;
   watchdog_stopped_ = false;
   ++counters_.commands_received;
@@ -130,13 +143,40 @@ void RobotSimCore::stop_wheels() noexcept {
   plant_.set_wheel_command(0.0, 0.0);
 }
 
+bool RobotSimCore::handle_status(const void* data, int size, double now) noexcept {
+  vfo_lcm::vfo_status_t status{};
+  if (!detail::decode_exactly(data, size, status)) return false;
+  handle_heartbeat(now);
+  return true;
+}
+
+void RobotSimCore::handle_heartbeat(double now) noexcept {
+  ++counters_.heartbeats;
+  last_heartbeat_now_ = now;
+  heartbeat_lost_ = false;
+}
+
+void RobotSimCore::set_auth_counters(const AuthCounters& counters) noexcept {
+  counters_.authenticated = true;
+  counters_.auth = counters;
+}
+
+void RobotSimCore::check_heartbeat(double now) noexcept {
+  if (heartbeat_lost_ || !(now - last_heartbeat_now_ > params_.heartbeat_timeout)) return;  // NaN: none yet
+  heartbeat_lost_ = true;
+  ++counters_.heartbeat_losses;
+  plant_.set_wheel_command(0.0, 0.0);  // not the command watchdog's stop: counted on its own
+}
+
 bool RobotSimCore::check_watchdog(double now) noexcept {
   if (std::isnan(last_command_now_)) last_command_now_ = now;  // the timeout counts from start
   if (!watchdog_stopped_ && now - last_command_now_ > params_.command_timeout) stop_wheels();
+  check_heartbeat(now);
   return watchdog_stopped_;
 }
 
 bool RobotSimCore::waiting(double now) noexcept {
+  check_heartbeat(now);
   if (!params_.lockstep || !published_ || awaited_arrived_) return false;
   if (now < wait_deadline_) return true;
   stop_wheels();
@@ -155,15 +195,26 @@ bool RobotSimCore::finished() const noexcept {
 
 std::string RobotSimCore::latency_report_json() const {
   const LatencyStats s = latency_stats(latencies_);
-  char text[512];
+  char text[1024];
   std::snprintf(text, sizeof text,
                 "{\"what\": \"frame published -> its command received (round trip)\", "
                 "\"count\": %zu, \"median_s\": %.9g, \"p99_s\": %.9g, \"max_s\": %.9g, "
-                "\"frames\": %lld, \"commands\": %lld, \"command_timeouts\": %lld}\n",
+                "\"frames\": %lld, \"commands\": %lld, \"command_timeouts\": %lld, "
+                "\"nonfinite_commands\": %lld, \"clamped_commands\": %lld, \"heartbeats\": %lld, "
+                "\"heartbeat_losses\": %lld, \"commands_without_heartbeat\": %lld, "
+                "\"authenticated\": %s, \"auth_accepted\": %lld, \"auth_rejected\": %lld}\n",
                 s.count, s.median, s.p99, s.max,
                 static_cast<long long>(counters_.frames_published),
                 static_cast<long long>(counters_.commands_received),
-                static_cast<long long>(counters_.command_timeouts));
+                static_cast<long long>(counters_.command_timeouts),
+                static_cast<long long>(counters_.nonfinite_commands),
+                static_cast<long long>(counters_.clamped_commands),
+                static_cast<long long>(counters_.heartbeats),
+                static_cast<long long>(counters_.heartbeat_losses),
+                static_cast<long long>(counters_.commands_without_heartbeat),
+                counters_.authenticated ? "true" : "false",
+                static_cast<long long>(counters_.auth.accepted),
+                static_cast<long long>(counters_.auth.rejected()));
   return text;
 }
 

@@ -309,6 +309,16 @@ void StationCore::answer_without_loop(const vfo_lcm::vision_pose_t& frame, bool 
   command_.source = mtv3_wheel_cmd_t::SOURCE_HOLD;
 }
 
+void StationCore::set_auth_counters(const AuthCounters& c) noexcept {
+  status_.authenticated = 1;
+  status_.auth_accepted = c.accepted;
+  status_.auth_unauthenticated = c.unauthenticated;
+  status_.auth_truncated = c.truncated;
+  status_.auth_wrong_key = c.wrong_key;
+  status_.auth_bad_tag = c.bad_tag;
+  status_.auth_replayed = c.replayed;
+}
+
 void StationCore::enter_fault() noexcept {
   if (!fault_) ++status_.watchdog_trips;
   fault_ = true;

@@ -38,6 +38,12 @@ StationDriver::StationDriver(StationCore& core, const StationDriverOptions& opti
                      {"station_command_channel", c.station_command_channel}},
                     {{"command_channel", c.command_channel}, {"status_channel", c.status_channel}});
   if (!options.latency_report.empty()) require_writable_file("latency_report", options.latency_report);
+  if (!c.key_file.empty()) {
+    const LcmAuthKey key = load_lcm_key(c.key_file);
+    signer_.emplace(key);
+    verifier_.emplace(key);
+    core_.set_auth_counters(verifier_->counters());
+  }
   lcm_ = lcm_create(c.url.c_str());
   if (lcm_ == nullptr) throw std::runtime_error("LCM: cannot open URL '" + c.url + "'");
   // Preallocated and touched now (resize, then clear keeps the capacity), so that the buffers are
@@ -66,13 +72,28 @@ StationDriver::~StationDriver() {
   if (lcm_ != nullptr) lcm_destroy(lcm_);
 }
 
-void StationDriver::on_vision(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+bool StationDriver::accept(const char* channel, const void*& data, int& size) noexcept {
+  if (!verifier_) return true;
+  const std::uint8_t* payload = nullptr;
+  int payload_size = 0;
+  const AuthResult r = verifier_->verify(channel, data, size, payload, payload_size);
+  core_.set_auth_counters(verifier_->counters());
+  if (r != AuthResult::kOk) return false;
+  data = payload;
+  size = payload_size;
+  return true;
+}
+
+void StationDriver::on_vision(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   auto* self = static_cast<StationDriver*>(user);
   const double received = monotonic_seconds();
-  const int size = rbuf->data_size > static_cast<std::uint32_t>(kBufferSize)
-                       ? -1
-                       : static_cast<int>(rbuf->data_size);
-  if (self->core_.handle_vision(rbuf->data, size, received)) {
+  int size = rbuf->data_size > static_cast<std::uint32_t>(kBufferSize)
+                 ? -1
+                 : static_cast<int>(rbuf->data_size);
+  const void* data = rbuf->data;
+  // A rejected message publishes nothing (no answer to a stranger); the next status counts it.
+  if (!self->accept(channel, data, size)) return;
+  if (self->core_.handle_vision(data, size, received)) {
     self->publish_command();
     const double latency = monotonic_seconds() - received;
     self->core_.set_latency(latency);
@@ -86,25 +107,31 @@ void StationDriver::on_vision(const lcm_recv_buf_t* rbuf, const char*, void* use
   self->publish_status();
 }
 
-void StationDriver::on_station_command(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+void StationDriver::on_station_command(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   auto* self = static_cast<StationDriver*>(user);
-  const int size = rbuf->data_size > static_cast<std::uint32_t>(kBufferSize)
-                       ? -1
-                       : static_cast<int>(rbuf->data_size);
-  if (self->core_.handle_station_command(rbuf->data, size, monotonic_seconds())) {
+  int size = rbuf->data_size > static_cast<std::uint32_t>(kBufferSize)
+                 ? -1
+                 : static_cast<int>(rbuf->data_size);
+  const void* data = rbuf->data;
+  if (!self->accept(channel, data, size)) return;
+  if (self->core_.handle_station_command(data, size, monotonic_seconds())) {
     self->publish_command();
   }
   self->publish_status();
 }
 
 void StationDriver::publish_command() {
-  const int n = core_.command().encode(buffer_.data(), 0, kBufferSize);
-  if (n > 0) lcm_publish(lcm_, options_.lcm.command_channel.c_str(), buffer_.data(), n);
+  const char* channel = options_.lcm.command_channel.c_str();
+  LcmSigner* signer = signer_ ? &*signer_ : nullptr;
+  const int n = encode_message(core_.command(), signer, channel, buffer_.data(), kBufferSize);
+  if (n > 0) lcm_publish(lcm_, channel, buffer_.data(), n);
 }
 
 void StationDriver::publish_status() {
-  const int n = core_.status().encode(buffer_.data(), 0, kBufferSize);
-  if (n > 0) lcm_publish(lcm_, options_.lcm.status_channel.c_str(), buffer_.data(), n);
+  const char* channel = options_.lcm.status_channel.c_str();
+  LcmSigner* signer = signer_ ? &*signer_ : nullptr;
+  const int n = encode_message(core_.status(), signer, channel, buffer_.data(), kBufferSize);
+  if (n > 0) lcm_publish(lcm_, channel, buffer_.data(), n);
 }
 
 void StationDriver::print_line(double now) {
@@ -165,6 +192,14 @@ void StationDriver::print_summary() const {
                static_cast<long long>(s.decode_errors), static_cast<long long>(s.sequence_gaps),
                static_cast<long long>(s.watchdog_trips), static_cast<long long>(s.recoveries),
                static_cast<long long>(s.commands_sent), 1e3 * lat.median, 1e3 * lat.p99, lat.count);
+  if (s.authenticated != 0) {
+    std::fprintf(stderr,
+                 "[vfo-station] authenticated LCM: accepted %lld, rejected: unauthenticated %lld, "
+                 "truncated %lld, wrong key %lld, bad tag %lld, replayed %lld\n",
+                 static_cast<long long>(s.auth_accepted), static_cast<long long>(s.auth_unauthenticated),
+                 static_cast<long long>(s.auth_truncated), static_cast<long long>(s.auth_wrong_key),
+                 static_cast<long long>(s.auth_bad_tag), static_cast<long long>(s.auth_replayed));
+  }
 }
 
 int poll_timeout_ms(double seconds) noexcept {

@@ -42,6 +42,8 @@ struct LcmConfig {
   std::string station_command_channel = "VFO_COMMAND";
   std::string wheel_state_channel = "MTV3_WHEEL_STATE";
   double watchdog_timeout = 0.1;  ///< no valid frame for this long → zero command, FAULT [s]
+  /// Authenticated LCM (vfo/lcm/auth.hpp): a file of ≥ 32 raw key bytes; empty: off.
+  std::string key_file;
 };
 
 /// The station's guards against bad frames (vfo-station, StationCore; issue 12): each frame is

@@ -5,6 +5,13 @@
 /// command watchdog + lock-step bookkeeping + counters + conversion between the plant and the
 /// LCM messages (vfo_lcm). vfo-robot-sim only moves bytes, reads the clock and paces.
 ///
+/// Robot-side safety (issue 12): a set-point beyond the loop's [wheels] omega_max is clamped to
+/// ±omega_max (counted), a non-finite one is rejected (counted). The station's status messages
+/// are its heartbeat: once one has arrived, no further one for heartbeat_timeout (checked by
+/// check_watchdog() and waiting()) stops the wheels (heartbeat_losses counts it) and commands are
+/// refused (commands_without_heartbeat) until the next status arrives — a station that died or
+/// hangs cannot leave the robot obeying whoever else sends commands.
+///
 /// One step of simulated time k·T (T = 1/rate of the sensor) is
 ///   capture(now) → publish vision_pose() if it returned true, then wheel_state();
 ///   hand every received command to handle_command(); in real time call check_watchdog(now)
@@ -21,10 +28,12 @@
 #include <utility>
 #include <vector>
 
+#include "vfo/lcm/auth.hpp"
 #include "vfo/sim/experiment.hpp"
 #include "vfo/trajectory/trajectory.hpp"
 #include "vfo_lcm/mtv3_wheel_cmd_t.hpp"
 #include "vfo_lcm/mtv3_wheel_state_t.hpp"
+#include "vfo_lcm/vfo_status_t.hpp"
 #include "vfo_lcm/vision_pose_t.hpp"
 
 namespace vfo {
@@ -40,6 +49,8 @@ struct RobotSimParams {
   double command_timeout = 0.1;  ///< board watchdog: no valid command for this long → wheels stopped [s]
   bool lockstep = false;         ///< wait for the command answering each frame instead of real time
   double lockstep_wait = 1.0;    ///< lock-step: longest wait for that command, then the wheels stop [s]
+  /// No station status (heartbeat) for this long, once one has arrived → wheels stopped [s]
+  double heartbeat_timeout = 0.5;
   /// Camera blackouts [start, start + duration) of simulated time: no vision message then [s].
   std::vector<std::pair<double, double>> blackouts{};
   double duration = 0.0;         ///< simulated time to run; 0 = unbounded [s]
@@ -53,6 +64,13 @@ struct RobotSimCounters {
   std::int64_t commands_received = 0;  ///< valid wheel commands applied to the plant
   std::int64_t bad_commands = 0;       ///< undecodable bytes or non-finite set-points: ignored
   std::int64_t command_timeouts = 0;   ///< times the watchdog (or the lock-step wait) stopped the wheels
+  std::int64_t nonfinite_commands = 0; ///< set-points NaN or ±Inf: rejected (also in bad_commands)
+  std::int64_t clamped_commands = 0;   ///< set-points beyond ±omega_max: applied clamped
+  std::int64_t heartbeats = 0;         ///< station status messages received
+  std::int64_t heartbeat_losses = 0;   ///< times no heartbeat for heartbeat_timeout stopped the wheels
+  std::int64_t commands_without_heartbeat = 0;  ///< commands refused while the heartbeat is lost
+  bool authenticated = false;          ///< authenticated LCM on: `auth` is the verifier's count
+  AuthCounters auth{};                 ///< set by the transport (vfo-robot-sim), see auth.hpp
 };
 
 class RobotSimCore {
@@ -81,6 +99,18 @@ class RobotSimCore {
   bool handle_command(const void* data, int size, double now) noexcept;
   /// The same for an already decoded command.
   bool handle_wheel_command(const vfo_lcm::mtv3_wheel_cmd_t& command, double now) noexcept;
+
+  /// Raw bytes of one message on the station's status channel: a vfo_status_t is a heartbeat
+  /// (other bytes are ignored). Returns true for a heartbeat.
+  bool handle_status(const void* data, int size, double now) noexcept;
+  /// A heartbeat of the station at `now`; clears a heartbeat loss.
+  void handle_heartbeat(double now) noexcept;
+  /// True while the heartbeat is lost (see the safety paragraph above).
+  bool heartbeat_lost() const noexcept { return heartbeat_lost_; }
+  /// Authenticated LCM: the transport's verifier counters (printed and in the latency report).
+  void set_auth_counters(const AuthCounters& counters) noexcept;
+  /// The largest set-point magnitude applied: the loop's [wheels] omega_max [rad/s].
+  double omega_max() const noexcept { return omega_max_; }
 
   /// Real-time board watchdog, called often (every few ms). When no valid command has arrived for
   /// more than command_timeout (counted from the first call at first) the set-point becomes zero
@@ -125,6 +155,7 @@ class RobotSimCore {
  private:
   bool dark(double t) const noexcept;
   void stop_wheels() noexcept;
+  void check_heartbeat(double now) noexcept;
   void fill_wheel_state() noexcept;
 
   RobotSimParams params_;
@@ -134,6 +165,9 @@ class RobotSimCore {
   std::int64_t step_ = 0;
   std::int64_t state_sequence_ = 0;
   double last_command_now_;           // [s] monotonic time of the last valid command (NaN: none yet)
+  double omega_max_;                  // [rad/s] set-point bound
+  double last_heartbeat_now_;         // [s] monotonic time of the last heartbeat (NaN: none yet)
+  bool heartbeat_lost_ = false;
   bool watchdog_stopped_ = false;
   std::int64_t awaited_sequence_ = -1;
   bool awaited_arrived_ = false;

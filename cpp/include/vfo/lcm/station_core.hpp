@@ -39,6 +39,7 @@
 #include <memory>
 
 #include "vfo/config/experiment_config.hpp"
+#include "vfo/lcm/auth.hpp"
 #include "vfo/loop/tracking_loop.hpp"
 #include "vfo_lcm/mtv3_wheel_cmd_t.hpp"
 #include "vfo_lcm/station_command_t.hpp"
@@ -101,6 +102,10 @@ class StationCore {
   const vfo_lcm::mtv3_wheel_cmd_t& watchdog_command(double now) noexcept;
   /// A zero command for shutdown (SIGINT/SIGTERM); also leaves the RUNNING state.
   const vfo_lcm::mtv3_wheel_cmd_t& stop(double now) noexcept;
+  /// Authenticated LCM: the transport (StationDriver) verifies every message before it reaches
+  /// handle_vision()/handle_station_command() and reports its verifier's counters here; the
+  /// status then says authenticated = 1 and carries them.
+  void set_auth_counters(const AuthCounters& counters) noexcept;
   /// Records the receive → publish latency [s] of the last command in the status (telemetry).
   void set_latency(double seconds) noexcept { status_.last_latency = seconds; }
 

@@ -7,10 +7,12 @@
 
 #include <csignal>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "vfo/config/experiment_config.hpp"
+#include "vfo/lcm/auth.hpp"
 #include "vfo/lcm/clock.hpp"
 #include "vfo/lcm/station_core.hpp"
 
@@ -38,8 +40,12 @@ struct StationDriverOptions {
 
 class StationDriver {
  public:
+  /// With lcm.key_file set, every message received is verified (vfo/lcm/auth.hpp) before the core
+  /// sees it — a rejected one is counted in the status (auth_*) and otherwise ignored — and every
+  /// message published is sealed.
   /// @throws std::invalid_argument on a bad option (fault_rate out of range, a bad or self-looping
-  ///         channel, an unwritable latency_report), std::runtime_error if LCM cannot open the URL.
+  ///         channel, an unwritable latency_report, a bad key_file), std::runtime_error if LCM
+  ///         cannot open the URL.
   StationDriver(StationCore& core, const StationDriverOptions& options);
   ~StationDriver();
   StationDriver(const StationDriver&) = delete;
@@ -56,6 +62,9 @@ class StationDriver {
  private:
   static void on_vision(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
   static void on_station_command(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
+  /// Authenticated LCM: verifies the received bytes in place (data, size become the message
+  /// inside the envelope); false when they are rejected. Always true without a key.
+  bool accept(const char* channel, const void*& data, int& size) noexcept;
   void publish_command();
   void publish_status();
   void print_line(double now);
@@ -69,6 +78,8 @@ class StationDriver {
   StationCore& core_;
   StationDriverOptions options_;
   _lcm_t* lcm_ = nullptr;
+  std::optional<LcmSigner> signer_;      // set with a key_file
+  std::optional<LcmVerifier> verifier_;  // set with a key_file
   std::vector<std::uint8_t> buffer_;  // encode buffer, sized once
   std::vector<double> latencies_;     // reserved once
   // Kernel arrival of the frame's datagram → command published: unlike latencies_ it includes

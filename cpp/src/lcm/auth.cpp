@@ -1,0 +1,188 @@
+#include "vfo/lcm/auth.hpp"
+
+#include <sodium.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <vector>
+
+#include "vfo/lcm/clock.hpp"
+
+namespace vfo {
+
+namespace {
+
+static_assert(sizeof(crypto_auth_hmacsha256_state) <= 512, "LcmAuthKey::state_ too small");
+static_assert(crypto_auth_hmacsha256_BYTES == kAuthTagSize, "HMAC-SHA256 tag size");
+
+void init_sodium() {
+  if (sodium_init() < 0) throw std::runtime_error("libsodium: initialisation failed");
+}
+
+void put_u64(std::uint8_t* p, std::uint64_t v) noexcept {
+  for (int i = 7; i >= 0; --i, v >>= 8) p[i] = static_cast<std::uint8_t>(v & 0xffu);
+}
+
+std::uint64_t get_u64(const std::uint8_t* p) noexcept {
+  std::uint64_t v = 0;
+  for (int i = 0; i < 8; ++i) v = (v << 8) | p[i];
+  return v;
+}
+
+std::uint64_t fnv1a(const char* s) noexcept {
+  std::uint64_t h = 14695981039346656037ull;
+  for (; *s != '\0'; ++s) {
+    h ^= static_cast<unsigned char>(*s);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+LcmAuthKey::LcmAuthKey(const std::uint8_t* data, std::size_t size, const std::string& what) {
+  if (data == nullptr || size < kMinAuthKeySize || size > kMaxAuthKeySize) {
+    throw std::invalid_argument(what + ": a key must have " + std::to_string(kMinAuthKeySize) + " to " +
+                                std::to_string(kMaxAuthKeySize) + " bytes, got " + std::to_string(size) +
+                                " (make one with: head -c 32 /dev/urandom > key)");
+  }
+  init_sodium();
+  auto* state = reinterpret_cast<crypto_auth_hmacsha256_state*>(state_);
+  crypto_auth_hmacsha256_init(state, data, size);
+  unsigned char digest[crypto_hash_sha256_BYTES];
+  crypto_hash_sha256(digest, data, size);
+  std::copy(digest, digest + id_.size(), id_.begin());
+}
+
+LcmAuthKey::~LcmAuthKey() { sodium_memzero(state_, sizeof state_); }
+
+LcmAuthKey::LcmAuthKey(const LcmAuthKey& other) : id_(other.id_) {
+  std::memcpy(state_, other.state_, sizeof state_);
+}
+
+LcmAuthKey& LcmAuthKey::operator=(const LcmAuthKey& other) {
+  std::memcpy(state_, other.state_, sizeof state_);
+  id_ = other.id_;
+  return *this;
+}
+
+std::string LcmAuthKey::id_hex() const {
+  char text[17];
+  for (std::size_t i = 0; i < id_.size(); ++i) std::snprintf(text + 2 * i, 3, "%02x", id_[i]);
+  return text;
+}
+
+void LcmAuthKey::tag(const char* channel, const std::uint8_t* data, std::size_t size,
+                     std::uint8_t (&out)[kAuthTagSize]) const noexcept {
+  crypto_auth_hmacsha256_state state;
+  std::memcpy(&state, state_, sizeof state);
+  const unsigned char separator = 0;
+  crypto_auth_hmacsha256_update(&state, reinterpret_cast<const unsigned char*>(channel), std::strlen(channel));
+  crypto_auth_hmacsha256_update(&state, &separator, 1);
+  crypto_auth_hmacsha256_update(&state, data, size);
+  crypto_auth_hmacsha256_final(&state, out);
+  sodium_memzero(&state, sizeof state);
+}
+
+LcmAuthKey load_lcm_key(const std::string& path) {
+  const std::string what = "key_file '" + path + "'";
+  struct stat st {};
+  if (path.empty()) throw std::invalid_argument("key_file: empty path");
+  if (::stat(path.c_str(), &st) != 0) throw std::invalid_argument(what + ": no such file");
+  if (!S_ISREG(st.st_mode)) throw std::invalid_argument(what + ": not a regular file");
+  if (st.st_size > static_cast<off_t>(kMaxAuthKeySize)) {
+    throw std::invalid_argument(what + ": a key must have " + std::to_string(kMinAuthKeySize) + " to " +
+                                std::to_string(kMaxAuthKeySize) + " bytes, got " + std::to_string(st.st_size));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(what + ": cannot read it");
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw std::invalid_argument(what + ": cannot read it");
+  LcmAuthKey key(bytes.data(), bytes.size(), what);
+  sodium_memzero(bytes.data(), bytes.size());
+  return key;
+}
+
+LcmSigner::LcmSigner(const LcmAuthKey& key, std::uint64_t sender_id) : key_(key), sender_id_(sender_id) {
+  init_sodium();
+  while (sender_id_ == 0) randombytes_buf(&sender_id_, sizeof sender_id_);
+}
+
+int LcmSigner::seal(const char* channel, std::uint8_t* buffer, int payload_size, int capacity) noexcept {
+  if (buffer == nullptr || payload_size < 0 || capacity < kAuthOverhead ||
+      payload_size > capacity - kAuthOverhead) {
+    return -1;
+  }
+  const std::int64_t now = realtime_utime();
+  counter_ = std::max(counter_ + 1, now > 0 ? static_cast<std::uint64_t>(now) : 0u);
+  std::copy(kAuthMagic.begin(), kAuthMagic.end(), buffer);
+  std::copy(key_.id().begin(), key_.id().end(), buffer + 8);
+  put_u64(buffer + 16, sender_id_);
+  put_u64(buffer + 24, counter_);
+  const std::size_t signed_size = static_cast<std::size_t>(kAuthHeaderSize + payload_size);
+  std::uint8_t tag[kAuthTagSize];
+  key_.tag(channel, buffer, signed_size, tag);
+  std::memcpy(buffer + signed_size, tag, kAuthTagSize);
+  return payload_size + kAuthOverhead;
+}
+
+LcmVerifier::LcmVerifier(const LcmAuthKey& key) : key_(key) {}
+
+AuthResult LcmVerifier::count(AuthResult result) noexcept {
+  switch (result) {
+    case AuthResult::kOk: ++counters_.accepted; break;
+    case AuthResult::kUnauthenticated: ++counters_.unauthenticated; break;
+    case AuthResult::kTruncated: ++counters_.truncated; break;
+    case AuthResult::kWrongKey: ++counters_.wrong_key; break;
+    case AuthResult::kBadTag: ++counters_.bad_tag; break;
+    case AuthResult::kReplayed: ++counters_.replayed; break;
+  }
+  return result;
+}
+
+AuthResult LcmVerifier::verify(const char* channel, const void* data, int size, const std::uint8_t*& payload,
+                               int& payload_size) noexcept {
+  ++calls_;
+  const auto* bytes = static_cast<const std::uint8_t*>(data);
+  if (bytes == nullptr || size <= 0) return count(AuthResult::kUnauthenticated);
+  const std::size_t n = static_cast<std::size_t>(size);
+  const std::size_t head = std::min(n, kAuthMagic.size());
+  if (!std::equal(bytes, bytes + head, kAuthMagic.begin())) return count(AuthResult::kUnauthenticated);
+  if (size < kAuthOverhead) return count(AuthResult::kTruncated);
+  if (!std::equal(key_.id().begin(), key_.id().end(), bytes + 8)) return count(AuthResult::kWrongKey);
+  const std::size_t signed_size = n - kAuthTagSize;
+  std::uint8_t tag[kAuthTagSize];
+  key_.tag(channel, bytes, signed_size, tag);
+  if (sodium_memcmp(tag, bytes + signed_size, kAuthTagSize) != 0) return count(AuthResult::kBadTag);
+
+  const std::uint64_t channel_hash = fnv1a(channel);
+  const std::uint64_t sender_id = get_u64(bytes + 16);
+  const std::uint64_t counter = get_u64(bytes + 24);
+  Sender* slot = nullptr;
+  Sender* oldest = &senders_[0];
+  for (Sender& s : senders_) {
+    if (s.last_use != 0 && s.channel_hash == channel_hash && s.sender_id == sender_id) {
+      slot = &s;
+      break;
+    }
+    if (s.last_use < oldest->last_use) oldest = &s;
+  }
+  if (slot != nullptr && counter <= slot->counter) return count(AuthResult::kReplayed);
+  if (slot == nullptr) {
+    slot = oldest;
+    slot->channel_hash = channel_hash;
+    slot->sender_id = sender_id;
+  }
+  slot->counter = counter;
+  slot->last_use = calls_;
+  payload = bytes + kAuthHeaderSize;
+  payload_size = size - kAuthOverhead;
+  return count(AuthResult::kOk);
+}
+
+}  // namespace vfo
