@@ -205,9 +205,12 @@ def _authenticate(events: list[tuple[str, bytes]], ch: dict[str, str], key_file:
             if data is None:
                 continue
         kept.append((channel, data))
-    if verifier.counts["ok"] == 0:
-        raise ValueError(f"{path}: none of the log's {sealed} sealed vfo messages verifies with key_file "
-                         f"'{key_file}' (rejected: {verifier.counts}); is it the run's key?")
+    # The station's own messages (its status; for a vision-only read, the frames) must verify: a
+    # stranger's messages sealed with another key would verify with that key.
+    primary = ch.get("status", next(iter(ch.values())))
+    if not any(c == primary for c, _ in kept):
+        raise ValueError(f"{path}: none of the log's sealed {primary} messages verifies with key_file "
+                         f"'{key_file}' (of all {sealed} sealed messages: {verifier.counts}); is it the run's key?")
     return kept, dict(verifier.counts)
 
 

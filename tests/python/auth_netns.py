@@ -84,9 +84,13 @@ def _lockstep_run(out: Path, tag: str, key: Path | None, *, attack: bool) -> dic
         other = lcm_auth.Signer(lcm_auth.load_key(out / "other.key"))
         lc = listener.lc
         k = 0
-        end = time.monotonic() + 20.0
+        next_send = time.monotonic()
+        end = next_send + 20.0
         while sim.poll() is None and time.monotonic() < end:
-            listener.lc.handle_timeout(5)  # ~200 Hz
+            listener.lc.handle_timeout(1)
+            if time.monotonic() < next_send:
+                continue
+            next_send += 0.005  # 200 Hz of wall time
             k += 1
             lc.publish("MTV3_WHEEL_CMD", _spoofed_wheel_command(k))
             injected["spoofed_wheel"] += 1
