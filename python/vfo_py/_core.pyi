@@ -2099,8 +2099,9 @@ class LcmConfig:
     """
     LCM URL, channel names and watchdog.
     """
-    _fields: typing.ClassVar[tuple] = ('url', 'vision_channel', 'command_channel', 'status_channel', 'station_command_channel', 'wheel_state_channel', 'watchdog_timeout')
+    _fields: typing.ClassVar[tuple] = ('url', 'vision_channel', 'command_channel', 'status_channel', 'station_command_channel', 'wheel_state_channel', 'watchdog_timeout', 'key_file')
     command_channel: str
+    key_file: str
     station_command_channel: str
     status_channel: str
     url: str
@@ -2110,7 +2111,7 @@ class LcmConfig:
         ...
     def __deepcopy__(self, memo: dict) -> LcmConfig:
         ...
-    def __init__(self, *, url: typing.Any = ..., vision_channel: typing.Any = ..., command_channel: typing.Any = ..., status_channel: typing.Any = ..., station_command_channel: typing.Any = ..., wheel_state_channel: typing.Any = ..., watchdog_timeout: float = ...) -> None:
+    def __init__(self, *, url: typing.Any = ..., vision_channel: typing.Any = ..., command_channel: typing.Any = ..., status_channel: typing.Any = ..., station_command_channel: typing.Any = ..., wheel_state_channel: typing.Any = ..., watchdog_timeout: float = ..., key_file: typing.Any = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
