@@ -194,7 +194,32 @@ def _scenario_signals(out: Path) -> dict[str, Any]:
     return result
 
 
-SCENARIOS = {"auth": _scenario_auth, "heartbeat": _scenario_heartbeat, "signals": _scenario_signals}
+def _scenario_schedule_auth(out: Path) -> dict[str, Any]:
+    """vfo-station --wait-start, `vfo schedule` and vfo-robot-sim --lockstep on out/config.toml,
+    whose [lcm] key_file turns authentication on for all three; the listener keeps every message
+    (sealed) of the command and status channels."""
+    cfg = str(out / "config.toml")
+    station = _start([program("vfo-station"), "--config", cfg, "--url", URL_RX, "--wait-start", "-q"],
+                     out / "station.err")
+    listener = lcm_netns.Listener(["MTV3_WHEEL_CMD", "VFO_STATUS", "VFO_COMMAND"])
+    listener.spin(0.3)
+    schedule = subprocess.Popen([program("vfo"), "schedule", cfg, "--url", URL_RX], stdout=subprocess.PIPE,
+                                stderr=(out / "schedule.err").open("w"), text=True)
+    first = schedule.stdout.readline()  # "station started"
+    sim = _start([program("vfo-robot-sim"), "--config", cfg, "--url", URL_RX, "--lockstep", "--speed", "4",
+                  "--duration", "4", "-q"], out / "sim.err")
+    listener.spin_until(sim, 30.0)
+    listener.spin(0.3)
+    sim_rc = sim.wait(timeout=5)
+    schedule_out, _ = schedule.communicate(timeout=15)
+    station_rc = _stop(station)
+    listener.spin(0.2)
+    return {"sim_rc": sim_rc, "station_rc": station_rc, "schedule_rc": schedule.returncode,
+            "schedule_out": first + schedule_out,
+            "events": [(ch, d.hex()) for _, ch, d in listener.events]}
+
+
+SCENARIOS = {"schedule_auth": _scenario_schedule_auth, "auth": _scenario_auth, "heartbeat": _scenario_heartbeat, "signals": _scenario_signals}
 
 
 if __name__ == "__main__":

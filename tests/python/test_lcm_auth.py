@@ -231,6 +231,39 @@ def test_replay_of_the_authenticated_log_needs_its_key_and_is_exact_with_it(auth
     assert replay.replay(log_path=auth_run["plain"]["log"]).exact
 
 
+def test_authenticated_table1_schedule_over_lcm_gives_the_commands_of_vfo_run(tmp_path: Path) -> None:
+    """[lcm] key_file in the config turns authentication on for the station, the robot and
+    `vfo schedule` (Python verifies the statuses and seals START and the switches): every frame runs
+    with the schedule's compensator state and its command is vfo run's bit for bit."""
+    from vfo_py import experiment
+
+    key = _key_file(tmp_path / "run.key")
+    (tmp_path / "config.toml").write_text(
+        "[experiment]\nseed = 5\nwarmup = 1.0\nduration = 3.0\ncompensation_on = [[1.0, 2.0]]\n"
+        f"initial_offset = [0.05, -0.05, 0.05]\n[lcm]\nkey_file = \"{key}\"\n", encoding="utf-8")
+    res = auth_netns.run_scenario("schedule_auth", tmp_path)
+    assert res["sim_rc"] == 0 and res["station_rc"] == 0 and res["schedule_rc"] == 0, res["schedule_out"]
+    assert "frames with a state other than the schedule's 0" in res["schedule_out"]
+    v = lcm_auth.Verifier(lcm_auth.load_key(key))
+    events = [(ch, v.verify(ch, bytes.fromhex(d))[1]) for ch, d in res["events"]]
+    assert all(data is not None for _, data in events), v.counts  # everything on the bus was sealed
+    trace = experiment.run(config=tmp_path / "config.toml")
+    assert len(trace.t) == 256
+    commands = {}
+    switches = set()
+    for ch, data in events:
+        if ch == "MTV3_WHEEL_CMD":
+            c = vfo_lcm.mtv3_wheel_cmd_t.decode(data)
+            if c.frame_sequence >= 0 and c.source == vfo_lcm.mtv3_wheel_cmd_t.SOURCE_TRACKING:
+                commands[c.frame_sequence] = (c.omega_left, c.omega_right)
+        elif ch == "VFO_COMMAND":
+            switches.add(vfo_lcm.station_command_t.decode(data).command)
+    assert len(commands) >= 250
+    assert all(commands[k] == (trace.omega_left[k], trace.omega_right[k]) for k in commands)
+    c = vfo_lcm.station_command_t
+    assert switches == {c.START, c.COMPENSATION_ON, c.COMPENSATION_OFF, c.STOP}
+
+
 def test_heartbeat_loss_stops_the_robot_although_a_stranger_keeps_commanding(tmp_path: Path) -> None:
     res = auth_netns.run_scenario("heartbeat", tmp_path)
     assert res["sim_rc"] == 0 and res["station_rc"] == 0
