@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 from typing import Sequence
 
+from vfo_py import atomic
 from vfo_py.progress import ProgressBar
 
 
@@ -32,7 +33,7 @@ def _paper(args: argparse.Namespace) -> int:
         table1 = traces["table1"]
         table1.to_npz(ground_dir / "trace.npz")
         table1.to_csv(ground_dir / "trace.csv")
-        (ground_dir / "summary.txt").write_text(table1.summary() + "\n", encoding="utf-8")
+        atomic.write_text(ground_dir / "summary.txt", table1.summary() + "\n")
         figures = plots.write_figures(table1, ground_dir, ground=ground)
         path_figure = plots.write_path_figure(
             traces["fixed_on"], traces["fixed_off"], ground_dir / "fig_paths.png", ground=ground
@@ -87,7 +88,7 @@ def _run(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     trace.to_npz(out / "trace.npz")
     trace.to_csv(out / "trace.csv")
-    (out / "summary.txt").write_text(trace.summary() + "\n", encoding="utf-8")
+    atomic.write_text(out / "summary.txt", trace.summary() + "\n")
     if not args.no_plots:
         plots.write_figures(trace, out, ground=str(trace.meta.get("ground", "")))
     if args.rerun:

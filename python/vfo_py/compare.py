@@ -28,7 +28,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from vfo_py import metrics
+from vfo_py import atomic, metrics
 from vfo_py.sweep import add_backend_arguments, map_parallel
 
 __all__ = ["TRACKERS", "TRAJECTORIES", "METRICS", "expand", "run_one", "run_compare", "aggregate",
@@ -145,7 +145,7 @@ def format_markdown(summary: Sequence[Mapping[str, Any]]) -> str:
 
 
 def _write_csv(rows: Sequence[Mapping[str, Any]], path: Path) -> None:
-    with open(path, "w", newline="", encoding="utf-8") as fh:
+    with atomic.atomic_open(path, "w", newline="", encoding="utf-8") as fh:
         writer = csv.writer(fh)
         columns = list(rows[0])
         writer.writerow(columns)
@@ -180,7 +180,8 @@ def _figure(summary: Sequence[Mapping[str, Any]], ground: str, path: Path) -> No
     fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=9, frameon=False)
     fig.suptitle(f"ground {ground}: RMS position error per tracker, mean ± std over seeds")
     fig.tight_layout(rect=(0.0, 0.07, 1.0, 1.0))
-    fig.savefig(path, dpi=110)
+    with atomic.atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=110, format=Path(path).suffix.lstrip(".") or "png")
     plt.close(fig)
 
 
@@ -194,10 +195,10 @@ def write(rows: Sequence[Mapping[str, Any]], out: str | Path) -> dict[str, Path]
     _write_csv(rows, paths["runs"])
     _write_csv(summary, paths["summary_csv"])
     seeds = sorted({r["seed"] for r in rows})
-    paths["summary_md"].write_text(
+    atomic.write_text(paths["summary_md"],
         "# Trackers compared\n\n"
         f"Seeds {seeds}; metrics over t ≥ 0 (after the warm-up), compensator fixed ON or OFF for the "
-        "whole run; mean ± std over seeds.\n\n" + format_markdown(summary) + "\n", encoding="utf-8")
+        "whole run; mean ± std over seeds.\n\n" + format_markdown(summary) + "\n")
     for ground in dict.fromkeys(r["ground"] for r in rows):
         paths[f"fig_{ground}"] = out / f"fig_{ground}.png"
         _figure(summary, ground, paths[f"fig_{ground}"])

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vfo_py import _core
+from vfo_py import _core, atomic
 from vfo_py.cli import main as cli_main
 
 
@@ -43,8 +43,8 @@ def estimator_section(results: Path, *, seeds: int = 10) -> str:
     figure = estimator_study.write_figure(study, results / "fig_estimators.png")
     text = estimator_study.markdown(study)
     report = results / "report.md"
-    with report.open("a", encoding="utf-8") as f:
-        f.write("\n" + text + f"\n![ON/OFF per ground and estimator kind]({figure.name})\n")
+    previous = report.read_text(encoding="utf-8") if report.exists() else ""
+    atomic.write_text(report, previous + "\n" + text + f"\n![ON/OFF per ground and estimator kind]({figure.name})\n")
     return text
 
 
@@ -72,8 +72,7 @@ def compare_baselines(*, out: str = "results") -> int:
     print(f"Baseline trackers compared in {result['seconds']:.1f} s: {Path(out) / 'compare' / 'summary.md'}")
     report = Path(out) / "report.md"
     if report.exists():
-        with open(report, "a", encoding="utf-8") as fh:
-            fh.write("\n" + compare.report_section(result, Path(out)))
+        atomic.write_text(report, report.read_text(encoding="utf-8") + "\n" + compare.report_section(result, Path(out)))
     return 0
 
 

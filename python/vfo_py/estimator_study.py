@@ -21,7 +21,7 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from vfo_py import _core
+from vfo_py import _core, atomic
 
 KINDS = ("paper", "observer")
 GROUNDS = ("A", "B", "C")
@@ -193,6 +193,7 @@ def write_figure(study: Mapping[str, Any], path: str | Path) -> Path:
     ax.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     path = Path(path)
-    fig.savefig(path, dpi=110)
+    with atomic.atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=110, format=Path(path).suffix.lstrip(".") or "png")
     plt.close(fig)
     return path

@@ -23,6 +23,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 from matplotlib.ticker import MultipleLocator
 
+from vfo_py.atomic import atomic_path
 from vfo_py.trace import Trace
 
 __all__ = [
@@ -280,8 +281,8 @@ def plot_paths(trace_on: Trace, trace_off: Trace, *, ground: str, show_warmup: b
 def save_figure(fig: Figure, path: str | os.PathLike) -> Path:
     """Writes ``fig`` as a PNG at ``path`` (parent folders created). Returns the path."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, format="png")
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
     return path
 
 

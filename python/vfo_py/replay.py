@@ -24,7 +24,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from vfo_py import _core
+from vfo_py import _core, atomic
 from vfo_py.trace import REQUIRED_SIGNALS, Trace
 
 __all__ = ["ReplayResult", "replay", "to_trace", "vision_frames", "DEFAULT_CHANNELS", "main"]
@@ -461,7 +461,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         figures = plots.write_figures(trace, out, ground=args.ground, show_warmup=True)
         trace.to_npz(out / "trace.npz")
         trace.to_csv(out / "trace.csv")
-        (out / "summary.txt").write_text(trace.summary() + "\n" + result.summary() + "\n", encoding="utf-8")
+        atomic.write_text(out / "summary.txt", trace.summary() + "\n" + result.summary() + "\n")
         print(f"figures: {', '.join(str(p) for p in figures.values())}; table: {out / 'summary.txt'}; "
               f"trace: {out / 'trace.npz'}, {out / 'trace.csv'}")
     return 0 if result.exact else 1

@@ -14,7 +14,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from vfo_py import metrics
+from vfo_py import atomic, metrics
 from vfo_py.plots import FIGURE_NAMES, paper_figure_number
 from vfo_py.trace import Trace
 
@@ -326,5 +326,5 @@ def write_report(*, results_dir: str | os.PathLike, grounds: Mapping[str, Mappin
             lines += ["```toml", *_config_difference(texts[0][0], text), "```", ""]
 
     path = base / "report.md"
-    path.write_text("\n".join(lines), encoding="utf-8")
+    atomic.write_text(path, "\n".join(lines))
     return path

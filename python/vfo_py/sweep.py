@@ -49,7 +49,7 @@ from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
-from vfo_py import metrics
+from vfo_py import atomic, metrics
 
 __all__ = ["load_spec", "expand", "summary_row", "map_parallel", "run_sweep", "write_csv", "write_configs", "format_table", "main"]
 
@@ -386,7 +386,7 @@ def write_csv(rows: Sequence[Mapping[str, Any]], path: str | Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     # Cases may set different keys: the union of all rows' keys, the configuration left out.
     columns = [c for c in dict.fromkeys(c for row in rows for c in row) if c != CONFIG_KEY]
-    with open(path, "w", newline="", encoding="utf-8") as fh:
+    with atomic.atomic_open(path, "w", newline="", encoding="utf-8") as fh:
         writer = csv.writer(fh)
         writer.writerow(columns)
         for row in rows:
@@ -456,7 +456,7 @@ def write_configs(rows: Sequence[Mapping[str, Any]], folder: str | Path) -> Path
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     for row in rows:
-        (folder / f"run_{int(row['run']):04d}.toml").write_text(row[CONFIG_KEY], encoding="utf-8")
+        atomic.write_text(folder / f"run_{int(row['run']):04d}.toml", row[CONFIG_KEY])
     return folder
 
 

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any, Iterator, Mapping
 import numpy as np
 
 from vfo_py import metrics
+from vfo_py.atomic import atomic_open
 from vfo_py.metrics import Interval
 
 if TYPE_CHECKING:
@@ -226,7 +227,7 @@ class Trace:
         The file is written at exactly ``path`` (no ``.npz`` suffix is added). Returns the path.
         """
         path = Path(path)
-        with open(path, "wb") as fh:
+        with atomic_open(path, "wb") as fh:
             np.savez_compressed(fh, **self._signals, **{META_KEY: np.array(json.dumps(self._meta))})
         return path
 
@@ -295,7 +296,8 @@ class Trace:
         cols = self.columns()
         table = np.column_stack([v.astype(float) for _, _, v in cols]) if cols else np.empty((len(self), 0))
         header = ",".join(f"{name} [{unit}]" for name, unit, _ in cols)
-        np.savetxt(path, table, delimiter=",", header=header, comments="", fmt=f"%.{CSV_DIGITS}g")
+        with atomic_open(path, "w", encoding="utf-8") as fh:
+            np.savetxt(fh, table, delimiter=",", header=header, comments="", fmt=f"%.{CSV_DIGITS}g")
         return path
 
     def to_pandas(self) -> "pandas.DataFrame":

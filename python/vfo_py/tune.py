@@ -50,7 +50,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from vfo_py import _core
+from vfo_py import _core, atomic
 from vfo_py import config as config_io
 from vfo_py.trace import Trace
 
@@ -739,7 +739,7 @@ def tune(
     files = {"fragment": out / "tune.toml", "report": out / "tune.md", "simulation": out / "tune_sim.toml"}
     result = TuneResult(noise=noise, search=found, baseline=base["rms_on"], baseline_spread=base["rms_on_std"],
                         fragment=fragment, files=files)
-    files["fragment"].write_text(fragment, encoding="utf-8")
-    files["simulation"].write_text(tuned_text, encoding="utf-8")
-    files["report"].write_text(report_markdown(result=result, recording=recording, command=command), encoding="utf-8")
+    atomic.write_text(files["fragment"], fragment)
+    atomic.write_text(files["simulation"], tuned_text)
+    atomic.write_text(files["report"], report_markdown(result=result, recording=recording, command=command))
     return result

@@ -3,8 +3,10 @@ lcm-logplayer as separate processes talking UDP multicast inside a private netwo
 
 ``run_scenario(name, out_dir)`` re-executes this file under ``unshare -n`` (root); inside, the
 namespace's ``lo`` is brought up and 224.0.0.0/4 routed to it, so no packet can leave the host
-(the URL also has ttl=0). The scenario writes ``result.json`` into ``out_dir``. If the namespace
-cannot be created the call raises: these tests must fail loudly, never skip.
+(the URL also has ttl=0). The two-host scenarios (``netfault_*``) instead build the station and
+robot namespaces of :func:`vfo_py.netns.two_hosts` inside it, joined through the impairment relay
+(:mod:`vfo_py.netem`) or ``tc netem``. The scenario writes ``result.json`` into ``out_dir``. If
+the namespace cannot be created the call raises: these tests must fail loudly, never skip.
 """
 
 from __future__ import annotations
@@ -20,10 +22,12 @@ import time
 from pathlib import Path
 from typing import Any
 
-URL = "udpm://239.255.76.67:7667?ttl=0"
+from vfo_py import netns
+
+URL = netns.URL_LOCAL
 # Receivers ask for a 4 MB socket buffer: on a loaded CI machine a descheduled lcm-logger would
 # otherwise lose datagrams (the default is ~200 kB, a fraction of a second of traffic).
-URL_RX = URL + "&recv_buf_size=4194304"
+URL_RX = URL + netns.RECV_BUF
 PERIOD = 1.0 / 64.0
 
 
@@ -49,15 +53,8 @@ def lcm_tool(name: str) -> str:
 
 def run_scenario(name: str, out_dir: Path, timeout: float = 60.0) -> dict[str, Any]:
     """Runs scenario ``name`` in a fresh network namespace; returns its result.json."""
-    unshare = shutil.which("unshare")
-    if unshare is None:
-        raise RuntimeError("unshare (util-linux) is required for the LCM integration tests")
     out_dir.mkdir(parents=True, exist_ok=True)
-    # As root a plain network namespace; otherwise also a user namespace in which we are root
-    # (Debian 12 allows unprivileged user namespaces), so `ip link` works for any user.
-    flags = ["-n"] if os.geteuid() == 0 else ["-r", "-n"]
-    proc = subprocess.run([unshare, *flags, sys.executable, __file__, name, str(out_dir)],
-                          capture_output=True, text=True, timeout=timeout, env=os.environ.copy())
+    proc = netns.run_private(__file__, [name, str(out_dir)], timeout=timeout)
     (out_dir / "helper.log").write_text(proc.stdout + proc.stderr, encoding="utf-8")
     if proc.returncode != 0:
         raise RuntimeError(f"scenario {name} failed (rc {proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
@@ -65,11 +62,6 @@ def run_scenario(name: str, out_dir: Path, timeout: float = 60.0) -> dict[str, A
 
 
 # ---------------------------------------------------------------- inside the namespace
-
-
-def _setup_network() -> None:
-    subprocess.run(["ip", "link", "set", "lo", "up"], check=True)
-    subprocess.run(["ip", "route", "add", "224.0.0.0/4", "dev", "lo"], check=True)
 
 
 def _start(args: list[str], log: Path, *, priority: bool = False) -> subprocess.Popen:
@@ -361,12 +353,213 @@ def _scenario_unpaced(out: Path) -> dict[str, Any]:
             "station_err": (out / "station.err").read_text(encoding="utf-8")}
 
 
-SCENARIOS = {"unpaced": _scenario_unpaced, "station_runs": _scenario_station_runs, "schedule": _scenario_schedule, "tune_log": _scenario_tune_log, "same_as_run": _scenario_same_as_run, "loop": _scenario_loop, "fault": _scenario_fault, "logplayer": _scenario_logplayer}
+# ---------------------------------------------------------------- two hosts: network faults
+
+URL_LINK = netns.URL_LINK + netns.RECV_BUF  # ttl=1: across one veth link
+
+
+def _listen_main(channels: str, out_path: Path) -> None:
+    """``--listen CHANNELS OUT``, run inside a station or robot namespace: records the decoded
+    messages of the comma-separated channels with their monotonic receive time until SIGINT or
+    SIGTERM, then writes them to OUT (JSON). CLOCK_MONOTONIC is shared by all namespaces."""
+    import lcm
+    import vfo_lcm
+
+    stop = []
+    signal.signal(signal.SIGINT, lambda *_: stop.append(1))
+    signal.signal(signal.SIGTERM, lambda *_: stop.append(1))
+    events: dict[str, list[dict[str, Any]]] = {ch: [] for ch in channels.split(",")}
+
+    def on(channel: str, data: bytes) -> None:
+        t = time.monotonic()
+        if channel == "VFO_STATUS":
+            s = vfo_lcm.vfo_status_t.decode(data)
+            events[channel].append({"t": t, "state": s.state, "error_norm": s.error_norm,
+                                    "frame_sequence": s.frame_sequence, "tau": s.tau,
+                                    "watchdog_trips": s.watchdog_trips, "frames_accepted": s.frames_accepted,
+                                    "stale_frames": s.stale_frames, "sequence_gaps": s.sequence_gaps})
+        elif channel == "MTV3_WHEEL_STATE":
+            w = vfo_lcm.mtv3_wheel_state_t.decode(data)
+            events[channel].append({"t": t, "omega": [w.omega_left, w.omega_right],
+                                    "omega_cmd": [w.omega_left_cmd, w.omega_right_cmd],
+                                    "watchdog_stopped": w.watchdog_stopped,
+                                    "command_timeouts": w.command_timeouts})
+        elif channel == "MTV3_WHEEL_CMD":
+            c = vfo_lcm.mtv3_wheel_cmd_t.decode(data)
+            events[channel].append({"t": t, "source": c.source, "frame_sequence": c.frame_sequence,
+                                    "omega": [c.omega_left, c.omega_right]})
+
+    lc = lcm.LCM(URL_LINK)
+    for ch in events:
+        lc.subscribe(ch, on)
+    print("listening", file=sys.stderr, flush=True)
+    while not stop:
+        lc.handle_timeout(10)
+    out_path.write_text(json.dumps(events), encoding="utf-8")
+
+
+def _wait_line(proc: subprocess.Popen, text: str, limit: float = 10.0) -> None:
+    """Reads `proc`'s stderr until a line containing `text` (its ready signal)."""
+    end = time.monotonic() + limit
+    while time.monotonic() < end:
+        line = proc.stderr.readline()
+        if text in line:
+            return
+        if not line and proc.poll() is not None:
+            break
+    raise RuntimeError(f"{proc.args} did not report '{text}'")
+
+
+def _scenario_netfault(out: Path) -> dict[str, Any]:
+    """Station and real-time robot in two namespaces (vfo_py.netns.two_hosts), the link impaired
+    by the userspace relay (params mode "relay") or by tc netem on both veth ends ("netem"):
+    out/params.json gives delay, jitter [s], loss, seed, the robot's duration [s], config and an
+    optional cut time [s after the robot starts]. Listeners on both sides record the station's
+    statuses and the robot's wheel states and received commands."""
+    params = json.loads((out / "params.json").read_text(encoding="utf-8"))
+    netem_mode = params["mode"] == "netem"
+    hosts = netns.two_hosts(direct=netem_mode)
+    procs: list[subprocess.Popen] = []
+    relay = None
+    cut_time = None
+    try:
+        impairment = {k: params[k] for k in ("delay", "jitter", "loss")}
+        if netem_mode:
+            spec = netns.netem_args(**impairment, seed=params["seed"])
+            netns.apply_netem(hosts.station, hosts.station_if, spec)
+            netns.apply_netem(hosts.robot, hosts.robot_if, spec)
+        else:
+            relay = subprocess.Popen([sys.executable, "-m", "vfo_py.netem", "--a", hosts.wire_station_if,
+                                      "--b", hosts.wire_robot_if, "--delay", str(params["delay"]),
+                                      "--jitter", str(params["jitter"]), "--loss", str(params["loss"]),
+                                      "--seed", str(params["seed"])],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            _wait_line(relay, "relay ready")
+        listeners = []
+        for ns, channels, name in ((hosts.station, "VFO_STATUS", "station"),
+                                   (hosts.robot, "MTV3_WHEEL_STATE,MTV3_WHEEL_CMD", "robot")):
+            p = ns.popen([sys.executable, __file__, "--listen", channels, str(out / f"{name}_events.json")],
+                         stderr=subprocess.PIPE, text=True)
+            procs.append(p)
+            listeners.append(p)
+            _wait_line(p, "listening")
+        cfg = ["--config", params["config"]] if params.get("config") else []
+        station = hosts.station.popen([program("vfo-station"), *cfg, "--url", URL_LINK, "-q"],
+                                      stderr=(out / "station.err").open("w"))
+        procs.append(station)
+        time.sleep(0.5)
+        sim = hosts.robot.popen([program("vfo-robot-sim"), *cfg, "--url", URL_LINK, "--duration",
+                                 str(params["duration"]), "-q"], stderr=(out / "sim.err").open("w"))
+        procs.append(sim)
+        t_start = time.monotonic()
+        if params.get("cut") is not None:
+            time.sleep(max(0.0, t_start + params["cut"] - time.monotonic()))
+            if netem_mode:
+                netns.set_link(hosts.station, hosts.station_if, up=False)
+                cut_time = time.monotonic()
+            else:
+                relay.send_signal(signal.SIGUSR1)
+        sim_rc = sim.wait(timeout=params["duration"] + 30)
+        time.sleep(0.3)
+        station_rc = _stop(station)
+        for p in listeners:
+            _stop(p)
+        relay_counts = None
+        if relay is not None:
+            relay.send_signal(signal.SIGINT)
+            stdout, _ = relay.communicate(timeout=10)
+            relay_counts = json.loads(stdout.strip().splitlines()[-1])
+            if relay_counts["cut_times"]:
+                cut_time = relay_counts["cut_times"][0]
+        return {"mode": params["mode"], "t_start": t_start, "cut_time": cut_time, "relay": relay_counts,
+                "sim_rc": sim_rc, "station_rc": station_rc,
+                "station": json.loads((out / "station_events.json").read_text(encoding="utf-8")),
+                "robot": json.loads((out / "robot_events.json").read_text(encoding="utf-8")),
+                "station_err": (out / "station.err").read_text(encoding="utf-8")[-2000:],
+                "sim_err": (out / "sim.err").read_text(encoding="utf-8")[-2000:]}
+    finally:
+        for p in procs + ([relay] if relay is not None else []):
+            if p.poll() is None:
+                p.kill()
+                p.wait(timeout=5)
+        hosts.close()
+
+
+def _scenario_netfault_path(out: Path) -> dict[str, Any]:
+    """The relay alone: 2000 datagrams at 1 kHz from the station namespace to the robot one and
+    500 back, impaired as out/params.json says; the counts each side saw and the relay's."""
+    params = json.loads((out / "params.json").read_text(encoding="utf-8"))
+    hosts = netns.two_hosts()
+    try:
+        relay = subprocess.Popen([sys.executable, "-m", "vfo_py.netem", "--a", "vs1", "--b", "vr1",
+                                  "--delay", str(params["delay"]), "--jitter", str(params["jitter"]),
+                                  "--loss", str(params["loss"]), "--reorder", str(params["reorder"]),
+                                  "--seed", str(params["seed"])],
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        _wait_line(relay, "relay ready")
+        rx = [ns.popen([sys.executable, __file__, "--udp-recv", "2.0"], stdout=subprocess.PIPE, text=True)
+              for ns in (hosts.robot, hosts.station)]
+        time.sleep(0.3)
+        tx = [hosts.station.popen([sys.executable, __file__, "--udp-send", "2000", "A"]),
+              hosts.robot.popen([sys.executable, __file__, "--udp-send", "500", "B"])]
+        for p in tx:
+            p.wait(timeout=20)
+        received = [json.loads(p.communicate(timeout=20)[0]) for p in rx]
+        relay.send_signal(signal.SIGINT)
+        counts = json.loads(relay.communicate(timeout=10)[0].strip().splitlines()[-1])
+        return {"robot_side": received[0], "station_side": received[1], "relay": counts}
+    finally:
+        hosts.close()
+
+
+def _udp_send(n: int, tag: str) -> None:
+    """``--udp-send N TAG``: N datagrams "TAG <i>" to the LCM group at 1 kHz, TTL 1."""
+    import socket
+
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_TTL, 1)
+    for i in range(n):
+        s.sendto(f"{tag} {i}".encode(), (netns.GROUP, netns.PORT))
+        time.sleep(0.001)
+
+
+def _udp_recv(quiet: float) -> None:
+    """``--udp-recv QUIET``: prints {tag: [sequence numbers in arrival order]} once nothing has
+    arrived for QUIET seconds."""
+    import socket
+    import struct
+
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    s.bind((netns.GROUP, netns.PORT))
+    s.setsockopt(socket.IPPROTO_IP, socket.IP_ADD_MEMBERSHIP,
+                 struct.pack("4s4s", socket.inet_aton(netns.GROUP), socket.inet_aton("0.0.0.0")))
+    s.settimeout(quiet)
+    seen: dict[str, list[int]] = {}
+    try:
+        while True:
+            tag, i = s.recv(100).decode().split()
+            seen.setdefault(tag, []).append(int(i))
+    except socket.timeout:
+        pass
+    print(json.dumps(seen), flush=True)
+
+
+SCENARIOS = {"netfault": _scenario_netfault, "netfault_path": _scenario_netfault_path, "unpaced": _scenario_unpaced, "station_runs": _scenario_station_runs, "schedule": _scenario_schedule, "tune_log": _scenario_tune_log, "same_as_run": _scenario_same_as_run, "loop": _scenario_loop, "fault": _scenario_fault, "logplayer": _scenario_logplayer}
 
 
 if __name__ == "__main__":
+    if sys.argv[1] == "--listen":
+        _listen_main(sys.argv[2], Path(sys.argv[3]))
+        sys.exit(0)
+    if sys.argv[1] == "--udp-send":
+        _udp_send(int(sys.argv[2]), sys.argv[3])
+        sys.exit(0)
+    if sys.argv[1] == "--udp-recv":
+        _udp_recv(float(sys.argv[2]))
+        sys.exit(0)
     name, out_dir = sys.argv[1], Path(sys.argv[2])
-    _setup_network()
+    netns.setup_loopback()
     result = SCENARIOS[name](out_dir)
     # Kernel UDP counters of the namespace (RcvbufErrors > 0: a receiver's socket buffer overflowed).
     lines = [ln.split() for ln in Path("/proc/net/snmp").read_text().splitlines() if ln.startswith("Udp:")]

@@ -113,6 +113,42 @@ def test_bad_values_are_rejected_naming_the_parameter(text, parameter):
         vfo_py._core.parse_experiment_config(text)
 
 
+# Issue 12, "accepted silently": values each component's own check (> 0, finite) let through,
+# caught by the key's plausibility range (config_fields.hpp) with the key, the value and the range.
+@pytest.mark.parametrize(
+    "text, key, value, bounds",
+    [
+        ("[controller]\nk1 = 1e308\n", "controller.k1", "1e+308", "(0.0, 1000.0]"),
+        ("[trajectory]\nspeed = 1e300\n", "trajectory.speed", "1e+300", "(0.0, 10.0]"),
+        ("[lcm]\nwatchdog_timeout = 1e9\n", "lcm.watchdog_timeout", "1000000000.0", "[0.02, 60.0]"),
+        ("[lcm]\nwatchdog_timeout = 1e-9\n", "lcm.watchdog_timeout", "1e-09", "[0.02, 60.0]"),
+        ("[sensor]\nrate = 1e9\n", "sensor.rate", "1000000000.0", "[1.0, 10000.0]"),
+        ("[experiment]\ninitial_offset = [0.0, 1e200, 0.0]\n", r"experiment.initial_offset[1]", "1e+200",
+         "[-100.0, 100.0]"),
+        ("[trajectory]\ntype = \"lemniscate\"\nangular_frequency = 1e12\n", "trajectory.angular_frequency",
+         "1000000000000.0", "(0.0, 1000.0]"),
+    ],
+)
+def test_implausible_values_are_rejected_naming_key_value_and_range(text, key, value, bounds):
+    pattern = f"'{key}': {value} is outside the plausible range {bounds}".replace(".", r"\.").replace(
+        "[", r"\[").replace("]", r"\]").replace("(", r"\(").replace("+", r"\+")
+    with pytest.raises(ValueError, match=pattern):
+        config.loads(text)
+    with pytest.raises(ValueError, match=pattern):
+        vfo_py._core.parse_experiment_config(text)
+    c = config.paper()
+    with pytest.raises(ValueError, match="plausible range"):  # an override: nothing changes
+        config.apply_overrides_text(c, text)
+    assert repr(c) == repr(config.paper())
+
+
+def test_plausibility_ranges_also_check_configs_built_in_code():
+    c = config.paper()
+    c.experiment.loop.controller.k1 = 1e308  # a struct field set from Python, not from TOML
+    with pytest.raises(ValueError, match=r"controller\.k1.*plausible range"):
+        vfo_py._core.validate_config(c)
+
+
 def test_syntax_error_is_a_value_error():
     with pytest.raises(ValueError, match="TOML"):
         config.loads("[controller\nk1 = 2")

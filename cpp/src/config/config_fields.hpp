@@ -5,8 +5,10 @@
 // (config_keys(), configs/README.md) are visitors of this walk and nothing else lists a key.
 //
 // A visitor V provides:
-//   v(key, field, unit, meaning)          one field (double, int, uint64, bool, string, Vector3d,
-//                                          vector<pair<double, double>>)
+//   v(key, field, unit, meaning[, range])  one field (double, int, uint64, bool, string, Vector3d,
+//                                          vector<pair<double, double>>); every numeric field but
+//                                          the seeds has a plausibility Range (each element of an
+//                                          array), checked by the reader and by validate()
 //   v.table(path, meaning)                 the following fields belong to table `path` ("filter.theta")
 //   v.kind(key, field, choices, meaning)   a string field selecting which struct follows
 //   v.variant(current, kind) -> bool       whether to walk the struct of `kind` (the reader and the
@@ -14,47 +16,90 @@
 //   v.preset(key, ground, meaning)         the ground preset, which resets the fields after it
 
 #include <array>
+#include <limits>
 
 #include "vfo/config/experiment_config.hpp"
 
 namespace vfo::config_fields {
+
+/// A numeric key's plausibility range and why: a value outside it is a typo or a unit mistake
+/// (k1 = 1e308, rate = 1e9) that the components' own checks (> 0, finite) would accept. The
+/// bounds are wide on purpose: every value of the presets, the configs and the tests lies inside.
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false;  ///< min itself excluded
+  bool max_open = false;  ///< max itself excluded
+  const char* why = nullptr;  ///< nullptr: no range (strings, booleans, seeds)
+
+  constexpr bool bounded() const { return why != nullptr; }
+  /// Whether `x` lies inside (NaN never does).
+  constexpr bool contains(double x) const {
+    return (min_open ? x > min : x >= min) && (max_open ? x < max : x <= max);
+  }
+};
+
+constexpr Range closed(double min, double max, const char* why) { return {min, max, false, false, why}; }
+constexpr Range open_closed(double min, double max, const char* why) { return {min, max, true, false, why}; }
+constexpr Range open_open(double min, double max, const char* why) { return {min, max, true, true, why}; }
+
+/// No range: the default of a visitor's range argument.
+inline constexpr Range kNoRange{};
 
 inline constexpr std::array<const char*, 4> kTrajectoryTypes{"circle", "line", "sinusoid",
                                                              "lemniscate"};
 inline constexpr std::array<const char*, 2> kEstimatorKinds{"paper", "observer"};
 
 template <typename V> void visit(V& v, VfoParams& p) {
-  v("k1", p.k1, "1/s", "orienting gain k1 > 0 of (19)");
-  v("kp", p.kp, "1/s", "position gain kp > 0 of (22)");
+  v("k1", p.k1, "1/s", "orienting gain k1 > 0 of (19)",
+    open_closed(0.0, 1e3, "k1 > 0 (19); a heading gain above 1000 1/s is beyond any camera rate"));
+  v("kp", p.kp, "1/s", "position gain kp > 0 of (22)",
+    open_closed(0.0, 1e3, "kp > 0 (22); a position gain above 1000 1/s is beyond any camera rate"));
   v("epsilon", p.epsilon, "m/s",
-    "radius ε > 0 of the vicinity of H* = 0 in which θ_a is held (section 3)");
+    "radius ε > 0 of the vicinity of H* = 0 in which θ_a is held (section 3)",
+    open_closed(0.0, 10.0, "ε > 0; a vicinity above 10 m/s holds θ_a for ever on any ground robot"));
 }
 
 template <typename V> void visit(V& v, RamseteParams& p) {
-  v("b", p.b, "rad²/m²", "aggressiveness b > 0 of RAMSETE (WPILib default 2)");
-  v("zeta", p.zeta, "-", "damping ζ ∈ (0, 1) of RAMSETE (WPILib default 0.7)");
+  v("b", p.b, "rad²/m²", "aggressiveness b > 0 of RAMSETE (WPILib default 2)",
+    open_closed(0.0, 1e3, "b > 0; WPILib suggests 2"));
+  v("zeta", p.zeta, "-", "damping ζ ∈ (0, 1) of RAMSETE (WPILib default 0.7)",
+    open_open(0.0, 1.0, "the RAMSETE damping is defined in (0, 1)"));
 }
 
 template <typename V> void visit(V& v, LtvUnicycleParams& p) {
-  v("q_x", p.q_x, "m", "tolerated longitudinal error, Q = diag(1/q²) (Bryson; WPILib 0.0625)");
-  v("q_y", p.q_y, "m", "tolerated lateral error (WPILib 0.125)");
-  v("q_theta", p.q_theta, "rad", "tolerated heading error (WPILib 2)");
-  v("r_v", p.r_v, "m/s", "tolerated speed correction, R = diag(1/r²) (WPILib 1)");
-  v("r_omega", p.r_omega, "rad/s", "tolerated yaw-rate correction (WPILib 2)");
-  v("period", p.period, "s", "discretisation period T > 0 of the LQR: the frame period 1/[sensor] rate");
+  v("q_x", p.q_x, "m", "tolerated longitudinal error, Q = diag(1/q²) (Bryson; WPILib 0.0625)",
+    open_closed(0.0, 100.0, "a tolerance beyond 100 m means no position feedback"));
+  v("q_y", p.q_y, "m", "tolerated lateral error (WPILib 0.125)",
+    open_closed(0.0, 100.0, "a tolerance beyond 100 m means no position feedback"));
+  v("q_theta", p.q_theta, "rad", "tolerated heading error (WPILib 2)",
+    open_closed(0.0, 100.0, "a tolerance beyond 100 rad means no heading feedback"));
+  v("r_v", p.r_v, "m/s", "tolerated speed correction, R = diag(1/r²) (WPILib 1)",
+    open_closed(0.0, 100.0, "beyond 100 m/s no ground robot follows the correction"));
+  v("r_omega", p.r_omega, "rad/s", "tolerated yaw-rate correction (WPILib 2)",
+    open_closed(0.0, 1e3, "beyond 1000 rad/s no ground robot follows the correction"));
+  v("period", p.period, "s", "discretisation period T > 0 of the LQR: the frame period 1/[sensor] rate",
+    closed(1e-4, 1.0, "a frame period of a 1 Hz … 10 kHz camera"));
 }
 
 template <typename V> void visit(V& v, KanayamaParams& p) {
-  v("kx", p.kx, "1/s", "longitudinal gain K_x > 0 (Kanayama et al. 1990: 10)");
-  v("ky", p.ky, "1/m²", "lateral gain K_y > 0 (Kanayama et al. 1990: 6.4e-3 1/cm²)");
-  v("ktheta", p.ktheta, "1/m", "heading gain K_θ > 0 (Kanayama et al. 1990: 0.16 1/cm)");
+  v("kx", p.kx, "1/s", "longitudinal gain K_x > 0 (Kanayama et al. 1990: 10)",
+    open_closed(0.0, 1e3, "K_x > 0; above 1000 1/s beyond any camera rate"));
+  v("ky", p.ky, "1/m²", "lateral gain K_y > 0 (Kanayama et al. 1990: 6.4e-3 1/cm²)",
+    open_closed(0.0, 1e4, "K_y > 0; Kanayama's 64 1/m² times 150"));
+  v("ktheta", p.ktheta, "1/m", "heading gain K_θ > 0 (Kanayama et al. 1990: 0.16 1/cm)",
+    open_closed(0.0, 1e3, "K_θ > 0; Kanayama's 16 1/m times 60"));
 }
 
 template <typename V> void visit(V& v, DflParams& p) {
-  v("kp", p.kp, "1/s²", "position gain kp > 0 of the linearised output y = (x, y)");
-  v("kd", p.kd, "1/s", "velocity gain kd > 0 of the linearised output");
-  v("min_speed", p.min_speed, "m/s", "|ξ| below this divides by ±min_speed (the singularity ξ = 0)");
-  v("period", p.period, "s", "integration period T > 0 of the speed state ξ: the frame period 1/[sensor] rate");
+  v("kp", p.kp, "1/s²", "position gain kp > 0 of the linearised output y = (x, y)",
+    open_closed(0.0, 1e4, "kp > 0; above 1e4 1/s² beyond any camera rate"));
+  v("kd", p.kd, "1/s", "velocity gain kd > 0 of the linearised output",
+    open_closed(0.0, 1e3, "kd > 0; above 1000 1/s beyond any camera rate"));
+  v("min_speed", p.min_speed, "m/s", "|ξ| below this divides by ±min_speed (the singularity ξ = 0)",
+    open_closed(0.0, 10.0, "> 0 (the singularity); above any ground robot's speed"));
+  v("period", p.period, "s", "integration period T > 0 of the speed state ξ: the frame period 1/[sensor] rate",
+    closed(1e-4, 1.0, "a frame period of a 1 Hz … 10 kHz camera"));
 }
 
 template <typename V> void visit_loop(V& v, TrackingLoopParams& p) {
@@ -63,128 +108,197 @@ template <typename V> void visit_loop(V& v, TrackingLoopParams& p) {
   v("compensation", p.compensation, "-",
     "initial compensator state of a station run (experiments follow [experiment] compensation_on)");
   v("vision_latency", p.vision_latency, "s",
-    "frames arrive this long after exposure (default: [sensor] latency_frames / rate)");
+    "frames arrive this long after exposure (default: [sensor] latency_frames / rate)",
+    closed(0.0, 1.0, "a frame a second old is no pose to track with"));
   v("predict_half_step", p.predict_half_step, "-",
     "evaluate the law at the middle of the coming interval (removes the zero-order-hold error)");
 }
 
 template <typename V> void visit(V& v, SkidSlipEstimatorParams& p) {
-  v("delta_omega", p.delta_omega, "-", "cautious coefficient δω ∈ [0, 1] of (32)");
-  v("delta_x", p.delta_x, "-", "cautious coefficient δx ∈ [0, 1] of (30)");
-  v("delta_y", p.delta_y, "-", "cautious coefficient δy ∈ [0, 1] of (31)");
+  v("delta_omega", p.delta_omega, "-", "cautious coefficient δω ∈ [0, 1] of (32)",
+    closed(0.0, 1.0, "a cautious coefficient of (32)"));
+  v("delta_x", p.delta_x, "-", "cautious coefficient δx ∈ [0, 1] of (30)",
+    closed(0.0, 1.0, "a cautious coefficient of (30)"));
+  v("delta_y", p.delta_y, "-", "cautious coefficient δy ∈ [0, 1] of (31)",
+    closed(0.0, 1.0, "a cautious coefficient of (31)"));
   v("u2_rate_time_constant", p.u2_rate_time_constant, "s",
-    "time constant T_f > 0 of the low-pass on the finite difference of u2");
+    "time constant T_f > 0 of the low-pass on the finite difference of u2",
+    open_closed(0.0, 100.0, "T_f > 0; a low-pass slower than 100 s never follows u2"));
   v("align_to_filter_time", p.align_to_filter_time, "-",
     "project u2⁻ on the heading at t + T/2, the instant ẑ_v refers to (false: literal (30)–(31))");
 }
 
 template <typename V> void visit(V& v, SkidSlipObserverParams& p) {
   v("position_noise", p.position_noise, "m/√s",
-    "displacement the skid model does not explain, per √s; 0: one vision σy per frame (σy/√T)");
+    "displacement the skid model does not explain, per √s; 0: one vision σy per frame (σy/√T)",
+    closed(0.0, 10.0, "≥ 0; 10 m/√s is no model at all"));
   v("heading_noise", p.heading_noise, "rad/√s",
-    "heading change the skid model does not explain, per √s; 0: σy(θ)/√T");
-  v("skid_rate", p.skid_rate, "m/s per √s", "random-walk rate of the constant robot-frame skid");
-  v("yaw_skid_rate", p.yaw_skid_rate, "rad/s per √s", "random-walk rate of the constant yaw-rate skid");
+    "heading change the skid model does not explain, per √s; 0: σy(θ)/√T",
+    closed(0.0, 10.0, "≥ 0; 10 rad/√s is no model at all"));
+  v("skid_rate", p.skid_rate, "m/s per √s", "random-walk rate of the constant robot-frame skid",
+    open_closed(0.0, 100.0, "> 0; 100 m/s per √s is no model at all"));
+  v("yaw_skid_rate", p.yaw_skid_rate, "rad/s per √s", "random-walk rate of the constant yaw-rate skid",
+    open_closed(0.0, 100.0, "> 0; 100 rad/s per √s is no model at all"));
   v("coefficient_rate", p.coefficient_rate, "s per √s",
-    "random-walk rate of the skid's coefficients on the lateral/longitudinal acceleration");
-  v("drift_rate", p.drift_rate, "m/s per √s", "random-walk rate of the world-frame drift (a sloped floor)");
+    "random-walk rate of the skid's coefficients on the lateral/longitudinal acceleration",
+    closed(0.0, 100.0, "≥ 0; 100 s per √s is no model at all"));
+  v("drift_rate", p.drift_rate, "m/s per √s", "random-walk rate of the world-frame drift (a sloped floor)",
+    closed(0.0, 100.0, "≥ 0; 100 m/s per √s is no model at all"));
   v("feedforward", p.feedforward, "-",
     "learn the skid's dependence on the reference accelerations (false: constant terms only)");
   v("max_skid_angle", p.max_skid_angle, "rad",
-    "largest skid angle atan(|v_s^l|/|u2t|) fed back: beyond it the wheels slide");
+    "largest skid angle atan(|v_s^l|/|u2t|) fed back: beyond it the wheels slide",
+    closed(0.0, 1.5, "an angle below π/2 (the observer's own check)"));
 }
 
 template <typename V> void visit(V& v, KalmanAxisParams& p) {
-  v("sigma_q", p.sigma_q, "m | rad", "process noise σq on the displacement per step (27)");
-  v("sigma_v", p.sigma_v, "m/s | rad/s", "process noise σv on the velocity per step (27)");
-  v("sigma_a", p.sigma_a, "m/s² | rad/s²", "process noise σa on the acceleration per step (27)");
-  v("sigma_y", p.sigma_y, "m | rad", "measurement noise σy (28)");
-  v("initial_sigma_v", p.initial_sigma_v, "m/s | rad/s", "initial velocity spread σv0 of P0");
-  v("initial_sigma_a", p.initial_sigma_a, "m/s² | rad/s²", "initial acceleration spread σa0 of P0");
+  v("sigma_q", p.sigma_q, "m | rad", "process noise σq on the displacement per step (27)",
+    closed(0.0, 100.0, "≥ 0; 100 m (rad) per step is no model at all"));
+  v("sigma_v", p.sigma_v, "m/s | rad/s", "process noise σv on the velocity per step (27)",
+    closed(0.0, 100.0, "≥ 0; 100 m/s (rad/s) per step is no model at all"));
+  v("sigma_a", p.sigma_a, "m/s² | rad/s²", "process noise σa on the acceleration per step (27)",
+    closed(0.0, 1e3, "≥ 0; 1000 m/s² (rad/s²) per step is no model at all"));
+  v("sigma_y", p.sigma_y, "m | rad", "measurement noise σy (28)",
+    open_closed(0.0, 10.0, "> 0; a camera with 10 m (rad) noise measures nothing"));
+  v("initial_sigma_v", p.initial_sigma_v, "m/s | rad/s", "initial velocity spread σv0 of P0",
+    open_closed(0.0, 1e3, "> 0; beyond 1000 m/s (rad/s) P0 is ill-conditioned"));
+  v("initial_sigma_a", p.initial_sigma_a, "m/s² | rad/s²", "initial acceleration spread σa0 of P0",
+    open_closed(0.0, 1e4, "> 0; beyond 1e4 m/s² (rad/s²) P0 is ill-conditioned"));
 }
 
 template <typename V> void visit(V& v, Mtv3Params& p) {
-  v("mass", p.mass, "kg", "robot mass");
-  v("yaw_inertia", p.yaw_inertia, "kg m²", "yaw inertia about the centre of mass");
-  v("com_offset", p.com_offset, "m", "centre of mass ahead (+) of the wheel axle");
-  v("support_x", p.support_x, "m", "passive support (skid) position ahead (+) of the axle");
-  v("gravity", p.gravity, "m/s²", "gravitational acceleration");
-  v("wheel_radius", p.wheel_radius, "m", "wheel radius r of the real robot");
-  v("track_width", p.track_width, "m", "distance b between the wheel contact points");
-  v("wheel_inertia", p.wheel_inertia, "kg m²", "wheel + reflected rotor inertia about the wheel axis");
-  v("wheel_damping", p.wheel_damping, "N m s/rad", "gearbox viscous loss at the wheel");
-  v("stall_torque", p.stall_torque, "N m", "current-limited motor torque at the wheel");
-  v("free_speed", p.free_speed, "rad/s", "no-load wheel speed at full voltage (back-EMF limit)");
-  v("motor_time_constant", p.motor_time_constant, "s", "lag from torque demand to torque");
-  v("pi_kp", p.pi_kp, "N m s/rad", "proportional gain of the on-board wheel-speed PI loop");
-  v("pi_ki", p.pi_ki, "N m/rad", "integral gain of the on-board wheel-speed PI loop");
-  v("pi_antiwindup", p.pi_antiwindup, "1/s", "back-calculation rate of the PI anti-windup");
-  v("dt", p.dt, "s", "largest RK4 step of the plant (stiff grounds are sub-stepped)");
+  v("mass", p.mass, "kg", "robot mass",
+    open_closed(0.0, 1e3, "a mobile robot, not a vehicle: up to a tonne"));
+  v("yaw_inertia", p.yaw_inertia, "kg m²", "yaw inertia about the centre of mass",
+    open_closed(0.0, 1e3, "> 0; up to a tonne-sized robot"));
+  v("com_offset", p.com_offset, "m", "centre of mass ahead (+) of the wheel axle",
+    closed(-10.0, 10.0, "within a robot 20 m long"));
+  v("support_x", p.support_x, "m", "passive support (skid) position ahead (+) of the axle",
+    closed(-10.0, 10.0, "within a robot 20 m long"));
+  v("gravity", p.gravity, "m/s²", "gravitational acceleration",
+    open_closed(0.0, 100.0, "> 0; any planet (Earth 9.81)"));
+  v("wheel_radius", p.wheel_radius, "m", "wheel radius r of the real robot",
+    open_closed(0.0, 1.0, "> 0; a wheel up to 2 m across"));
+  v("track_width", p.track_width, "m", "distance b between the wheel contact points",
+    open_closed(0.0, 10.0, "> 0; a robot up to 10 m wide"));
+  v("wheel_inertia", p.wheel_inertia, "kg m²", "wheel + reflected rotor inertia about the wheel axis",
+    open_closed(0.0, 10.0, "> 0; a 2 m wheel of 20 kg is 10 kg m²"));
+  v("wheel_damping", p.wheel_damping, "N m s/rad", "gearbox viscous loss at the wheel",
+    closed(0.0, 100.0, "≥ 0; beyond 100 N m s/rad the wheel cannot turn"));
+  v("stall_torque", p.stall_torque, "N m", "current-limited motor torque at the wheel",
+    open_closed(0.0, 1e4, "> 0; up to a tonne-sized robot"));
+  v("free_speed", p.free_speed, "rad/s", "no-load wheel speed at full voltage (back-EMF limit)",
+    open_closed(0.0, 1e4, "> 0; 1e4 rad/s is ~100 000 rpm at the wheel"));
+  v("motor_time_constant", p.motor_time_constant, "s", "lag from torque demand to torque",
+    open_closed(0.0, 10.0, "> 0; a motor slower than 10 s is no actuator"));
+  v("pi_kp", p.pi_kp, "N m s/rad", "proportional gain of the on-board wheel-speed PI loop",
+    open_closed(0.0, 1e4, "> 0; beyond 1e4 N m s/rad the PI is unstable at the plant step"));
+  v("pi_ki", p.pi_ki, "N m/rad", "integral gain of the on-board wheel-speed PI loop",
+    closed(0.0, 1e6, "≥ 0; beyond 1e6 N m/rad the PI is unstable at the plant step"));
+  v("pi_antiwindup", p.pi_antiwindup, "1/s", "back-calculation rate of the PI anti-windup",
+    closed(0.0, 1e6, "≥ 0; beyond 1e6 1/s faster than the plant step"));
+  v("dt", p.dt, "s", "largest RK4 step of the plant (stiff grounds are sub-stepped)",
+    closed(1e-5, 1e-3, "the plant's own bounds: ≥ 1e-5 s (cost), ≤ 1 ms (accuracy)"));
 }
 
 template <typename V> void visit(V& v, WheelParams& p) {
   v("wheel_radius", p.wheel_radius, "m",
-    "controller's wheel radius r (default: [robot] wheel_radius)");
-  v("track_width", p.track_width, "m", "controller's track width b (default: [robot] track_width)");
+    "controller's wheel radius r (default: [robot] wheel_radius)",
+    open_closed(0.0, 1.0, "> 0; a wheel up to 2 m across"));
+  v("track_width", p.track_width, "m", "controller's track width b (default: [robot] track_width)",
+    open_closed(0.0, 10.0, "> 0; a robot up to 10 m wide"));
   v("omega_max", p.omega_max, "rad/s",
-    "largest wheel speed command; larger pairs are rescaled, curvature kept");
+    "largest wheel speed command; larger pairs are rescaled, curvature kept",
+    open_closed(0.0, 1e4, "> 0; 1e4 rad/s is ~100 000 rpm at the wheel"));
 }
 
 template <typename V> void visit(V& v, GroundParams& p) {
-  v("mu", p.mu, "-", "wheel–ground Coulomb coefficient (force saturates at μN)");
+  v("mu", p.mu, "-", "wheel–ground Coulomb coefficient (force saturates at μN)",
+    open_closed(0.0, 10.0, "> 0; rubber on dry concrete is ~1, adhesives ~3"));
   v("creep_longitudinal", p.creep_longitudinal, "m/s",
-    "longitudinal slip speed at which the force reaches tanh(1) of μN");
-  v("creep_lateral", p.creep_lateral, "m/s", "the same, lateral direction");
-  v("support_mu", p.support_mu, "-", "Coulomb coefficient of the passive support");
-  v("support_creep", p.support_creep, "m/s", "regularisation speed of the support friction");
+    "longitudinal slip speed at which the force reaches tanh(1) of μN",
+    open_closed(0.0, 10.0, "> 0; above 10 m/s there is no traction"));
+  v("creep_lateral", p.creep_lateral, "m/s", "the same, lateral direction",
+    open_closed(0.0, 10.0, "> 0; above 10 m/s there is no traction"));
+  v("support_mu", p.support_mu, "-", "Coulomb coefficient of the passive support",
+    closed(0.0, 10.0, "≥ 0; as μ"));
+  v("support_creep", p.support_creep, "m/s", "regularisation speed of the support friction",
+    open_closed(0.0, 10.0, "> 0; as the creep speeds"));
   v("mu_variation", p.mu_variation, "-",
-    "relative RMS of μ over the ground, in [0, 1] (0: uniform ground)");
-  v("patch_size", p.patch_size, "m", "size of the friction patches");
+    "relative RMS of μ over the ground, in [0, 1] (0: uniform ground)",
+    closed(0.0, 1.0, "a relative RMS in [0, 1]"));
+  v("patch_size", p.patch_size, "m", "size of the friction patches",
+    open_closed(0.0, 1e3, "> 0; patches beyond 1 km are one uniform ground"));
   v("field_seed", p.field_seed, "-", "seed of the friction field's realisation");
 }
 
 template <typename V> void visit(V& v, VisionSensorParams& p) {
-  v("rate", p.rate, "Hz", "frame rate of the camera (the paper's 64 Hz)");
-  v("sigma_position", p.sigma_position, "m", "position noise per axis");
-  v("sigma_theta", p.sigma_theta, "rad", "heading noise");
-  v("latency_frames", p.latency_frames, "frames", "delivery delay of each frame after exposure");
-  v("drop_probability", p.drop_probability, "-", "per frame, probability that a drop burst starts");
-  v("drop_burst_length", p.drop_burst_length, "frames", "length of each drop burst (≥ 1)");
+  v("rate", p.rate, "Hz", "frame rate of the camera (the paper's 64 Hz)",
+    closed(1.0, 1e4, "1 Hz … 10 kHz: the station answers every frame over LCM; 1e9 Hz is a typo"));
+  v("sigma_position", p.sigma_position, "m", "position noise per axis",
+    closed(0.0, 1.0, "≥ 0; a camera with 1 m noise measures nothing"));
+  v("sigma_theta", p.sigma_theta, "rad", "heading noise",
+    closed(0.0, 3.15, "≥ 0; a heading noise beyond π measures nothing"));
+  v("latency_frames", p.latency_frames, "frames", "delivery delay of each frame after exposure",
+    closed(0.0, 63.0, "the sensor's delay ring holds 63 frames"));
+  v("drop_probability", p.drop_probability, "-", "per frame, probability that a drop burst starts",
+    closed(0.0, 1.0, "a probability"));
+  v("drop_burst_length", p.drop_burst_length, "frames", "length of each drop burst (≥ 1)",
+    closed(1.0, 1e6, "≥ 1 frame; 1e6 frames is 4 h dark at 64 Hz"));
 }
 
 template <typename V> void visit(V& v, CircleParams& p) {
-  v("radius", p.radius, "m", "circle radius");
-  v("speed", p.speed, "m/s", "|u2t| > 0; u1t = speed / radius");
-  v("center_x", p.center_x, "m", "centre x");
-  v("center_y", p.center_y, "m", "centre y");
-  v("start_phase", p.start_phase, "rad", "polar angle of the start point about the centre");
+  v("radius", p.radius, "m", "circle radius",
+    open_closed(0.0, 1e3, "> 0; a lab floor, not a race track"));
+  v("speed", p.speed, "m/s", "|u2t| > 0; u1t = speed / radius",
+    open_closed(0.0, 10.0, "> 0; 10 m/s is 6× the MTv3's top speed r·ω_max"));
+  v("center_x", p.center_x, "m", "centre x",
+    closed(-1e4, 1e4, "within 10 km (the station rejects poses beyond 100 m)"));
+  v("center_y", p.center_y, "m", "centre y",
+    closed(-1e4, 1e4, "within 10 km (the station rejects poses beyond 100 m)"));
+  v("start_phase", p.start_phase, "rad", "polar angle of the start point about the centre",
+    closed(-1e3, 1e3, "an angle; beyond ±1000 rad a typo"));
   v("counterclockwise", p.counterclockwise, "-", "turning direction");
   v("backward", p.backward, "-", "driven in reverse gear (u2t < 0)");
 }
 
 template <typename V> void visit(V& v, LineParams& p) {
-  v("start_x", p.start_x, "m", "start x");
-  v("start_y", p.start_y, "m", "start y");
-  v("heading", p.heading, "rad", "direction of travel along the line");
-  v("speed", p.speed, "m/s", "|u2t| > 0");
+  v("start_x", p.start_x, "m", "start x",
+    closed(-1e4, 1e4, "within 10 km (the station rejects poses beyond 100 m)"));
+  v("start_y", p.start_y, "m", "start y",
+    closed(-1e4, 1e4, "within 10 km (the station rejects poses beyond 100 m)"));
+  v("heading", p.heading, "rad", "direction of travel along the line",
+    closed(-1e3, 1e3, "an angle; beyond ±1000 rad a typo"));
+  v("speed", p.speed, "m/s", "|u2t| > 0",
+    open_closed(0.0, 10.0, "> 0; 10 m/s is 6× the MTv3's top speed r·ω_max"));
   v("backward", p.backward, "-", "driven in reverse gear (u2t < 0)");
 }
 
 template <typename V> void visit(V& v, SinusoidParams& p) {
-  v("start_x", p.start_x, "m", "start x");
-  v("start_y", p.start_y, "m", "start y");
-  v("heading", p.heading, "rad", "direction of the sinusoid's axis");
-  v("axis_speed", p.axis_speed, "m/s", "speed v > 0 along the axis");
-  v("amplitude", p.amplitude, "m", "amplitude a ≥ 0 across the axis");
-  v("angular_frequency", p.angular_frequency, "rad/s", "angular frequency ω ≥ 0 in time");
+  v("start_x", p.start_x, "m", "start x",
+    closed(-1e4, 1e4, "within 10 km (the station rejects poses beyond 100 m)"));
+  v("start_y", p.start_y, "m", "start y",
+    closed(-1e4, 1e4, "within 10 km (the station rejects poses beyond 100 m)"));
+  v("heading", p.heading, "rad", "direction of the sinusoid's axis",
+    closed(-1e3, 1e3, "an angle; beyond ±1000 rad a typo"));
+  v("axis_speed", p.axis_speed, "m/s", "speed v > 0 along the axis",
+    open_closed(0.0, 10.0, "> 0; 10 m/s is 6× the MTv3's top speed r·ω_max"));
+  v("amplitude", p.amplitude, "m", "amplitude a ≥ 0 across the axis",
+    closed(0.0, 1e3, "≥ 0; a lab floor, not a race track"));
+  v("angular_frequency", p.angular_frequency, "rad/s", "angular frequency ω ≥ 0 in time",
+    closed(0.0, 1e3, "≥ 0; above 1000 rad/s beyond any camera rate"));
   v("backward", p.backward, "-", "driven in reverse gear (u2t < 0)");
 }
 
 template <typename V> void visit(V& v, LemniscateParams& p) {
-  v("center_x", p.center_x, "m", "centre x");
-  v("center_y", p.center_y, "m", "centre y");
-  v("size", p.size, "m", "half-width a > 0 of the figure eight");
-  v("angular_frequency", p.angular_frequency, "rad/s", "angular frequency ω > 0 (one lap 2π/ω)");
+  v("center_x", p.center_x, "m", "centre x",
+    closed(-1e4, 1e4, "within 10 km (the station rejects poses beyond 100 m)"));
+  v("center_y", p.center_y, "m", "centre y",
+    closed(-1e4, 1e4, "within 10 km (the station rejects poses beyond 100 m)"));
+  v("size", p.size, "m", "half-width a > 0 of the figure eight",
+    open_closed(0.0, 1e3, "> 0; a lab floor, not a race track"));
+  v("angular_frequency", p.angular_frequency, "rad/s", "angular frequency ω > 0 (one lap 2π/ω)",
+    open_closed(0.0, 1e3, "> 0; above 1000 rad/s beyond any camera rate"));
   v("backward", p.backward, "-", "driven in reverse gear (u2t < 0)");
 }
 
@@ -196,36 +310,51 @@ template <typename V> void visit(V& v, LcmConfig& p) {
   v("station_command_channel", p.station_command_channel, "-",
     "operator commands START, STOP, COMPENSATION_ON/OFF");
   v("wheel_state_channel", p.wheel_state_channel, "-", "wheel states, robot → station");
-  v("watchdog_timeout", p.watchdog_timeout, "s", "no valid frame for this long: zero command, FAULT");
+  v("watchdog_timeout", p.watchdog_timeout, "s", "no valid frame for this long: zero command, FAULT",
+    closed(0.02, 60.0, "≥ 20 ms: more than a 64 Hz frame period (1e-9 restarts the loop every frame); ≤ 60 s (1e9 switches the watchdog off)"));
 }
 
 template <typename V> void visit(V& v, StationGuardParams& p) {
   v("max_utime_step", p.max_utime_step, "s",
-    "a frame more than this ahead of the last accepted one is rejected");
+    "a frame more than this ahead of the last accepted one is rejected",
+    closed(1e-3, 3600.0, "the station's own bounds: a frame period … an hour"));
   v("resync_frames", p.resync_frames, "frames",
-    "a consistent run of this many rejected frames re-anchors the clock / re-initialises the loop");
-  v("workspace_bound", p.workspace_bound, "m", "a pose with |x| or |y| beyond this is rejected");
-  v("theta_bound", p.theta_bound, "rad", "a heading with |θ| beyond this is rejected");
-  v("max_speed", p.max_speed, "m/s", "innovation gate: largest robot speed");
-  v("max_yaw_rate", p.max_yaw_rate, "rad/s", "innovation gate: largest robot yaw rate");
+    "a consistent run of this many rejected frames re-anchors the clock / re-initialises the loop",
+    closed(2.0, 1000.0, "the station's own bounds: a run needs 2 frames; 1000 is 16 s at 64 Hz"));
+  v("workspace_bound", p.workspace_bound, "m", "a pose with |x| or |y| beyond this is rejected",
+    closed(1e-3, 1e6, "the station's own bounds"));
+  v("theta_bound", p.theta_bound, "rad", "a heading with |θ| beyond this is rejected",
+    closed(10.0, 1e9, "the station's own bounds: ≥ 10 rad (the heading is continuous)"));
+  v("max_speed", p.max_speed, "m/s", "innovation gate: largest robot speed",
+    closed(1e-3, 1e3, "the station's own bounds"));
+  v("max_yaw_rate", p.max_yaw_rate, "rad/s", "innovation gate: largest robot yaw rate",
+    closed(1e-3, 1e4, "the station's own bounds"));
   v("gate_margin_position", p.gate_margin_position, "m",
-    "innovation gate: position margin beyond max_speed · Δt");
+    "innovation gate: position margin beyond max_speed · Δt",
+    closed(0.0, 1e6, "the station's own bounds"));
   v("gate_margin_theta", p.gate_margin_theta, "rad",
-    "innovation gate: heading margin beyond max_yaw_rate · Δt");
+    "innovation gate: heading margin beyond max_yaw_rate · Δt",
+    closed(0.0, 1e3, "the station's own bounds"));
   v("max_frame_age", p.max_frame_age, "s",
-    "a frame this much older than the frame clock predicts at receipt: zero command, FAULT");
+    "a frame this much older than the frame clock predicts at receipt: zero command, FAULT",
+    closed(1e-3, 3600.0, "the station's own bounds"));
   v("frame_clock_drift", p.frame_clock_drift, "s/s",
-    "rate at which the best utime − now offset is forgotten (a lasting latency step is accepted)");
+    "rate at which the best utime − now offset is forgotten (a lasting latency step is accepted)",
+    closed(0.0, 1.0, "the station's own bounds: a rate in s/s"));
 }
 
 template <typename V> void visit(V& v, ScheduleParams& p) {
-  v("warmup", p.warmup, "s", "time before t = 0 with the compensator in warmup_compensation");
-  v("duration", p.duration, "s", "recorded time after the warm-up");
+  v("warmup", p.warmup, "s", "time before t = 0 with the compensator in warmup_compensation",
+    closed(0.0, 3600.0, "≥ 0; a warm-up beyond an hour is a typo"));
+  v("duration", p.duration, "s", "recorded time after the warm-up",
+    open_closed(0.0, 86400.0, "> 0; a day is 5.5 M frames at 64 Hz, the most a trace holds in memory"));
   v("warmup_compensation", p.warmup_compensation, "-", "compensator state during the warm-up");
   v("compensation_on", p.compensation_on, "s",
-    "[start, end) intervals with the compensator ON, OFF elsewhere (Table 1)");
+    "[start, end) intervals with the compensator ON, OFF elsewhere (Table 1)",
+    closed(-1e6, 1e6, "each start and end: finite times within 11 days"));
   v("initial_offset", p.initial_offset, "rad, m, m",
-    "robot start pose minus the reference start [Δθ, Δx, Δy]");
+    "robot start pose minus the reference start [Δθ, Δx, Δy]",
+    closed(-100.0, 100.0, "each of Δθ, Δx, Δy: a start 100 rad or 100 m off the reference is a typo"));
   v("start", p.start, "-",
     "\"moving\": the robot starts with the reference's speed; \"rest\": standing still");
 }

@@ -81,6 +81,41 @@ void read_value(const toml::node& n, std::string& out, const std::string& key) {
   out = *n.value<std::string>();
 }
 bool is_number(const toml::node& n) { return n.is_floating_point() || n.is_integer(); }
+
+// ------------------------------------------------------------------------------ plausibility ranges
+
+using config_fields::Range;
+
+std::string range_text(const Range& r) {
+  return (r.min_open ? "(" : "[") + toml_float(r.min) + ", " + toml_float(r.max) + (r.max_open ? ")" : "]");
+}
+
+void check_range(double x, const Range& r, const std::string& key, const char* unit) {
+  if (r.contains(x)) return;
+  std::string what = format_value(x) + " is outside the plausible range " + range_text(r);
+  if (std::string(unit) != "-") what += std::string(" ") + unit;
+  bad_key(key, what + " (" + r.why + ")");
+}
+// Every element of an array; booleans and strings have no range.
+void check_range(int x, const Range& r, const std::string& key, const char* unit) {
+  if (!r.contains(x)) bad_key(key, std::to_string(x) + " is outside the plausible range " + range_text(r) +
+                                       (std::string(unit) != "-" ? std::string(" ") + unit : "") + " (" +
+                                       r.why + ")");
+}
+void check_range(const Eigen::Vector3d& x, const Range& r, const std::string& key, const char* unit) {
+  for (Eigen::Index i = 0; i < 3; ++i) check_range(x[i], r, key + "[" + std::to_string(i) + "]", unit);
+}
+void check_range(const std::vector<std::pair<double, double>>& x, const Range& r, const std::string& key,
+                 const char* unit) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    check_range(x[i].first, r, key + "[" + std::to_string(i) + "][0]", unit);
+    check_range(x[i].second, r, key + "[" + std::to_string(i) + "][1]", unit);
+  }
+}
+template <typename T>
+void check_range(const T&, const Range& r, const std::string& key, const char*) {
+  if (r.bounded()) bad_key(key, "a range on a field that is not a number (config_fields.hpp)");
+}
 void read_value(const toml::node& n, Eigen::Vector3d& out, const std::string& key) {
   const toml::array* a = n.as_array();
   if (!a || a->size() != 3) bad_key(key, "expected an array of 3 numbers");
@@ -140,8 +175,11 @@ class Reader {
     }
   }
 
+  // The ranges are checked by validate() once the whole text is read, after the components' own
+  // checks (whose messages name the struct field).
   template <typename T>
-  void operator()(const char* key, T& field, const char*, const char*) {
+  void operator()(const char* key, T& field, const char*, const char*,
+                  const Range& = config_fields::kNoRange) {
     if (const toml::node* n = find(key)) read_value(*n, field, path_ + "." + key);
   }
 
@@ -218,7 +256,8 @@ class Writer {
     os_ << "\n# " << meaning << "\n[" << path << "]\n";
   }
   template <typename T>
-  void operator()(const char* key, const T& field, const char* unit, const char* meaning) {
+  void operator()(const char* key, const T& field, const char* unit, const char* meaning,
+                  const Range& = config_fields::kNoRange) {
     line(key, format_value(field), unit, meaning);
   }
   template <std::size_t N>
@@ -253,8 +292,10 @@ class Lister {
     applies_to_.clear();
   }
   template <typename T>
-  void operator()(const char* key, const T& field, const char* unit, const char* meaning) {
-    keys.push_back({path_ + "." + key, type_name(field), format_value(field), unit, meaning, applies_to_});
+  void operator()(const char* key, const T& field, const char* unit, const char* meaning,
+                  const Range& range = config_fields::kNoRange) {
+    keys.push_back({path_ + "." + key, type_name(field), format_value(field), unit, meaning, applies_to_,
+                    range.bounded() ? range_text(range) : "", range.bounded() ? range.why : ""});
   }
   template <std::size_t N>
   void kind(const char* key, const std::string& field, const std::array<const char*, N>&,
@@ -282,9 +323,28 @@ class Lister {
 struct GroundValues {
   std::vector<std::string> values;
   template <typename T>
-  void operator()(const char*, const T& field, const char*, const char*) {
+  void operator()(const char*, const T& field, const char*, const char*, const Range& = config_fields::kNoRange) {
     values.push_back(format_value(field));
   }
+};
+
+// Checks every field of a configuration against its range: of a file, of overrides and of a
+// configuration built in code (e.g. from Python).
+class RangeChecker {
+ public:
+  void table(const char* path, const char*) { path_ = path; }
+  template <typename T>
+  void operator()(const char* key, const T& field, const char* unit, const char*,
+                  const Range& range = config_fields::kNoRange) {
+    if (range.bounded()) check_range(field, range, path_ + "." + key, unit);
+  }
+  template <std::size_t N>
+  void kind(const char*, const std::string&, const std::array<const char*, N>&, const char*) {}
+  bool variant(const std::string& current, const char* kind) const { return current == kind; }
+  void preset(const char*, const GroundParams&, const char*) {}
+
+ private:
+  std::string path_;
 };
 
 std::vector<std::string> ground_values(GroundParams g) {
@@ -475,6 +535,11 @@ std::vector<ConfigKey> config_keys() {
 }
 
 std::string config_keys_markdown() {
+  const auto escape = [](const std::string& text) {
+    std::string out;
+    for (const char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    return out;
+  };
   std::ostringstream os;
   os << "# Configuration keys\n\n"
         "<!-- Generated by `vfo config keys --markdown` from cpp/src/config/config_fields.hpp; "
@@ -485,17 +550,19 @@ std::string config_keys_markdown() {
         "of range by the component that uses it. `vfo run --set KEY=VALUE` and "
         "`vfo_py.experiment.run(overrides={KEY: VALUE})` take the same keys. The `[trajectory]` "
         "keys depend on `type`; the `[ground]` defaults are those of the preset (A below).\n\n"
-        "| key | type | default | unit | meaning |\n|---|---|---|---|---|\n";
+        "Every numeric key but the seeds also has a plausibility range (for an array: each "
+        "element), wide enough for every preset and sensible robot, narrow enough to catch a typo "
+        "or a unit mistake that the component's own check (> 0, finite) would let through "
+        "(`k1 = 1e308`, `rate = 1e9`, `watchdog_timeout = 1e9`); a value outside it is rejected "
+        "with an error naming the key, the value and the range.\n\n"
+        "| key | type | default | unit | range | meaning | why this range |\n"
+        "|---|---|---|---|---|---|---|\n";
   for (const ConfigKey& k : config_keys()) {
     std::string meaning = k.meaning;
     if (!k.applies_to.empty()) meaning += " (" + k.applies_to + ")";
-    std::string pipe_free;
-    for (const char ch : meaning) pipe_free += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    std::string unit = k.unit;
-    std::string unit_free;
-    for (const char ch : unit) unit_free += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    os << "| `" << k.key << "` | " << k.type << " | `" << k.default_value << "` | " << unit_free
-       << " | " << pipe_free << " |\n";
+    os << "| `" << k.key << "` | " << k.type << " | `" << k.default_value << "` | " << escape(k.unit)
+       << " | " << (k.range.empty() ? "" : "`" + k.range + "`") << " | " << escape(meaning) << " | "
+       << escape(k.range_why) << " |\n";
   }
   return os.str();
 }
@@ -546,6 +613,9 @@ void validate(const ExperimentConfig& config) {
   require_positive("LcmConfig.watchdog_timeout", config.lcm.watchdog_timeout);
   validate(config.station);
   validate_schedule(p.schedule);
+  RangeChecker checker;
+  ExperimentConfig c = config;  // the walk takes mutable fields; the checker only reads them
+  config_fields::visit_config(checker, c);
 }
 
 }  // namespace vfo

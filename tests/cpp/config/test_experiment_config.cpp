@@ -131,6 +131,52 @@ TEST(ExperimentConfig, KeyTableHasEveryKeyOnceWithItsMeaning) {
   for (const ConfigKey& k : keys) EXPECT_NE(md.find("`" + k.key + "`"), std::string::npos) << k.key;
 }
 
+// Issue 12: every numeric key has a plausibility range with its reason, every default and
+// every ground preset lies inside it, and a value outside names the key, the value and the range.
+TEST(ExperimentConfig, EveryNumericKeyHasARangeThatItsDefaultsAndPresetsSatisfy) {
+  int ranged = 0;
+  for (const ConfigKey& k : config_keys()) {
+    const bool numeric = k.type == "float" || k.type == "integer" || k.type == "array of 3 floats" ||
+                         k.type == "array of [start, end]";
+    const bool seed = k.key == "experiment.seed" || k.key == "ground.field_seed";
+    EXPECT_EQ(!k.range.empty(), numeric && !seed) << k.key;
+    EXPECT_EQ(k.range.empty(), k.range_why.empty()) << k.key;
+    ranged += !k.range.empty();
+  }
+  EXPECT_GE(ranged, 100);
+  for (const std::string& ground : ground_preset_names()) {
+    EXPECT_NO_THROW(parse_experiment_config("[ground]\npreset = \"" + ground + "\"\n")) << ground;
+  }
+  for (const char* type : {"circle", "line", "sinusoid", "lemniscate"}) {
+    EXPECT_NO_THROW(parse_experiment_config(std::string("[trajectory]\ntype = \"") + type + "\"\n")) << type;
+  }
+  EXPECT_NO_THROW(validate(paper_experiment_config()));
+  EXPECT_EQ(error_of("[controller]\nk1 = 1e308\n"),
+            "config key 'controller.k1': 1e+308 is outside the plausible range (0.0, 1000.0] 1/s (k1 > 0 (19); "
+            "a heading gain above 1000 1/s is beyond any camera rate)");
+  // The bounds themselves: closed ends are accepted, open ends rejected.
+  EXPECT_EQ(error_of("[controller]\nk1 = 1000.0\n"), "");
+  EXPECT_NE(error_of("[controller]\nkind = \"ramsete\"\nzeta = 1.0\n").find("zeta"), std::string::npos);
+  EXPECT_EQ(error_of("[lcm]\nwatchdog_timeout = 0.02\n"), "");
+  EXPECT_NE(error_of("[lcm]\nwatchdog_timeout = 0.019\n").find("lcm.watchdog_timeout"), std::string::npos);
+  EXPECT_NE(error_of("[station]\nresync_frames = 1001\n").find("resync_frames"), std::string::npos);
+  EXPECT_NE(error_of("[experiment]\ncompensation_on = [[0.0, 1e7]]\n").find("experiment.compensation_on[0][1]"),
+            std::string::npos);
+  // A configuration built in code is checked by validate() too.
+  ExperimentConfig c = paper_experiment_config();
+  c.experiment.sensor.rate = 1e9;
+  try {
+    validate(c);
+    ADD_FAILURE() << "rate = 1e9 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor.rate': 1000000000.0 is outside the plausible range [1.0, 10000.0]"),
+              std::string::npos) << e.what();
+  }
+  // The markdown table has the range column.
+  EXPECT_NE(config_keys_markdown().find("| `controller.k1` | float | `2.0` | 1/s | `(0.0, 1000.0]` |"),
+            std::string::npos);
+}
+
 TEST(ExperimentConfig, GroundPresetsAreOneTable) {
   const std::vector<std::string> names = ground_preset_names();
   EXPECT_EQ(names, (std::vector<std::string>{"A", "B", "C", "adhesive"}));

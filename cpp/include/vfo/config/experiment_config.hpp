@@ -121,6 +121,8 @@ struct ConfigKey {
   std::string unit;           ///< "-" for none
   std::string meaning;
   std::string applies_to;     ///< "" or the selector it belongs to, e.g. "type = lemniscate"
+  std::string range;          ///< plausibility range, e.g. "(0.0, 1000.0]"; "" for none
+  std::string range_why;      ///< why the range is what it is ("" for none)
 };
 
 /// Every key of the file format with its default (from default_experiment_config()), in file
@@ -131,7 +133,9 @@ std::vector<ConfigKey> config_keys();
 std::string config_keys_markdown();
 /// Builds the trajectory named by `config.type`. @throws std::invalid_argument on a bad type/value.
 std::shared_ptr<const Trajectory> make_trajectory(const TrajectoryConfig& config);
-/// Constructs every component once so that a bad value fails now, naming its parameter.
+/// Constructs every component once so that a bad value fails now, naming its parameter, then
+/// checks every numeric key against its plausibility range (config_keys() lists them).
+/// @throws std::invalid_argument naming the key, its value and the range.
 void validate(const ExperimentConfig& config);
 
 }  // namespace vfo
