@@ -393,8 +393,14 @@ def _listen_main(channels: str, out_path: Path) -> None:
     for ch in events:
         lc.subscribe(ch, on)
     print("listening", file=sys.stderr, flush=True)
+    interrupted = 0
     while not stop:
-        lc.handle_timeout(10)
+        try:
+            lc.handle_timeout(10)
+        except OSError:  # EINTR: the signal interrupted the wait (its handler runs next)
+            interrupted += 1
+            if interrupted > 100:
+                raise
     out_path.write_text(json.dumps(events), encoding="utf-8")
 
 
@@ -464,6 +470,9 @@ def _scenario_netfault(out: Path) -> dict[str, Any]:
         station_rc = _stop(station)
         for p in listeners:
             _stop(p)
+            err = p.stderr.read()
+            if p.returncode != 0:
+                raise RuntimeError(f"listener {p.args}: rc {p.returncode}: {err}")
         relay_counts = None
         if relay is not None:
             relay.send_signal(signal.SIGINT)
