@@ -15,27 +15,16 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
-import shutil
 import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 from typing import Any
 
-URL = "udpm://239.255.76.67:7667?ttl=0"
-URL_RX = URL + "&recv_buf_size=4194304"
+from vfo_py import atomic, netns
 
-
-def _program(name: str) -> str:
-    bin_dir = os.environ.get("VFO_BIN_DIR")
-    if bin_dir and (Path(bin_dir) / name).is_file():
-        return str(Path(bin_dir) / name)
-    found = shutil.which(name)
-    if found is None:
-        raise RuntimeError(f"{name} is not on PATH (pip install . installs it; or set VFO_BIN_DIR)")
-    return found
+URL = netns.URL_LOCAL
+URL_RX = URL + netns.RECV_BUF
 
 
 def rss_kib(pid: int) -> int:
@@ -51,15 +40,13 @@ def rss_kib(pid: int) -> int:
 
 def soak(*, seconds: float, window: float, warmup: float = 5.0) -> dict[str, Any]:
     """Runs the soak in a fresh network namespace and returns its report (see the module doc)."""
-    unshare = shutil.which("unshare")
-    if unshare is None:
-        raise RuntimeError("unshare (util-linux) is required for the soak")
-    flags = ["-n"] if os.geteuid() == 0 else ["-r", "-n"]
     with tempfile.TemporaryDirectory(prefix="vfo-soak-") as tmp:
         out = Path(tmp) / "report.json"
-        subprocess.run([unshare, *flags, sys.executable, __file__, "--inside", "--seconds", str(seconds),
-                        "--window", str(window), "--warmup", str(warmup), "--out", str(out)],
-                       check=True, timeout=seconds + 120, env=os.environ.copy())
+        proc = netns.run_private(__file__, ["--inside", "--seconds", str(seconds), "--window", str(window),
+                                            "--warmup", str(warmup), "--out", str(out)],
+                                 timeout=seconds + 120, capture=False)
+        if proc.returncode != 0:
+            raise RuntimeError(f"soak failed in its namespace (rc {proc.returncode})")
         return json.loads(out.read_text(encoding="utf-8"))
 
 
@@ -67,14 +54,13 @@ def _inside(seconds: float, window: float, warmup: float) -> dict[str, Any]:
     import lcm
     import vfo_lcm
 
-    subprocess.run(["ip", "link", "set", "lo", "up"], check=True)
-    subprocess.run(["ip", "route", "add", "224.0.0.0/4", "dev", "lo"], check=True)
-    station = subprocess.Popen([_program("vfo-station"), "--url", URL_RX, "-q"], stdout=subprocess.DEVNULL)
+    netns.setup_loopback()
+    station = subprocess.Popen([netns.program("vfo-station"), "--url", URL_RX, "-q"], stdout=subprocess.DEVNULL)
     time.sleep(0.5)
-    sim = subprocess.Popen([_program("vfo-robot-sim"), "--url", URL_RX, "--lockstep", "--speed", "0",
+    sim = subprocess.Popen([netns.program("vfo-robot-sim"), "--url", URL_RX, "--lockstep", "--speed", "0",
                             "--duration", "0", "-q"], stdout=subprocess.DEVNULL)
     lc = lcm.LCM(URL_RX)
-    state: dict[str, Any] = {"nan": 0, "sq": 0.0, "n": 0, "last": None}
+    state: dict[str, Any] = {"nan": 0, "sq": 0.0, "n": 0, "sq_all": 0.0, "n_all": 0, "last": None}
 
     def on_status(_channel: str, data: bytes) -> None:
         s = vfo_lcm.vfo_status_t.decode(data)
@@ -85,6 +71,8 @@ def _inside(seconds: float, window: float, warmup: float) -> dict[str, Any]:
             return
         state["sq"] += e * e
         state["n"] += 1
+        state["sq_all"] += e * e
+        state["n_all"] += 1
 
     def on_command(_channel: str, data: bytes) -> None:
         c = vfo_lcm.mtv3_wheel_cmd_t.decode(data)
@@ -103,19 +91,23 @@ def _inside(seconds: float, window: float, warmup: float) -> dict[str, Any]:
     rss_start = {"station": rss_kib(station.pid), "sim": rss_kib(sim.pid)}
     windows = []
     end = t0 + seconds
+    accepted_before = int(state["last"].frames_accepted) if state["last"] else 0
     while time.monotonic() < end and station.poll() is None and sim.poll() is None:
         state.update(sq=0.0, n=0)
         spin(min(end, time.monotonic() + window))
         last = state["last"]
+        accepted = int(last.frames_accepted) if last else 0
         windows.append({
             "t": round(time.monotonic() - t0, 1),
-            "frames_accepted": int(last.frames_accepted) if last else 0,
+            "frames": accepted - accepted_before,
+            "frames_accepted": accepted,
             "statuses": state["n"],
             "error_rms": math.sqrt(state["sq"] / state["n"]) if state["n"] else None,
             "nan": state["nan"],
             "nonfinite_commands": int(last.nonfinite_commands) if last else 0,
             "rss_kib": {"station": rss_kib(station.pid), "sim": rss_kib(sim.pid)},
         })
+        accepted_before = accepted
         print(json.dumps(windows[-1]), flush=True)
     alive = station.poll() is None and sim.poll() is None
     rss_end = {"station": rss_kib(station.pid), "sim": rss_kib(sim.pid)}
@@ -132,6 +124,7 @@ def _inside(seconds: float, window: float, warmup: float) -> dict[str, Any]:
         "frames_accepted": int(last.frames_accepted) if last else 0,
         "frames_rejected": int(last.frames_rejected) if last else 0,
         "nan": state["nan"], "nonfinite_commands": int(last.nonfinite_commands) if last else 0,
+        "error_rms": math.sqrt(state["sq_all"] / state["n_all"]) if state["n_all"] else None,
         "rss_start_kib": rss_start, "rss_end_kib": rss_end, "windows": windows,
     }
 
@@ -150,8 +143,7 @@ def main() -> None:
         report = soak(seconds=args.seconds, window=args.window, warmup=args.warmup)
         print(json.dumps({k: v for k, v in report.items() if k != "windows"}, indent=1))
     if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(json.dumps(report, indent=1), encoding="utf-8")
+        atomic.write_text(args.out, json.dumps(report, indent=1))
 
 
 if __name__ == "__main__":

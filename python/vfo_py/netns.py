@@ -39,6 +39,17 @@ URL_LINK = f"udpm://{GROUP}:{PORT}?ttl=1"
 RECV_BUF = "&recv_buf_size=4194304"
 
 
+def program(name: str) -> str:
+    """Path of an installed vfo program (``VFO_BIN_DIR`` first, then PATH)."""
+    bin_dir = os.environ.get("VFO_BIN_DIR")
+    if bin_dir and (Path(bin_dir) / name).is_file():
+        return str(Path(bin_dir) / name)
+    found = shutil.which(name)
+    if found is None:
+        raise RuntimeError(f"{name} is not on PATH (pip install . installs it; or set VFO_BIN_DIR)")
+    return found
+
+
 def unshare_command() -> list[str]:
     """``unshare -n`` (root) or ``unshare -r -n`` (a user namespace in which we are root;
     Debian 12 allows unprivileged user namespaces), so ``ip link`` works for any user."""

@@ -14,7 +14,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -31,15 +30,7 @@ URL_RX = URL + netns.RECV_BUF
 PERIOD = 1.0 / 64.0
 
 
-def program(name: str) -> str:
-    """Path of an installed program (``VFO_BIN_DIR`` first, then PATH)."""
-    bin_dir = os.environ.get("VFO_BIN_DIR")
-    if bin_dir and (Path(bin_dir) / name).is_file():
-        return str(Path(bin_dir) / name)
-    found = shutil.which(name)
-    if found is None:
-        raise RuntimeError(f"{name} is not on PATH (pip install . installs it)")
-    return found
+program = netns.program
 
 
 def lcm_tool(name: str) -> str:

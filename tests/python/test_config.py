@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -120,18 +121,17 @@ def test_bad_values_are_rejected_naming_the_parameter(text, parameter):
     [
         ("[controller]\nk1 = 1e308\n", "controller.k1", "1e+308", "(0.0, 1000.0]"),
         ("[trajectory]\nspeed = 1e300\n", "trajectory.speed", "1e+300", "(0.0, 10.0]"),
-        ("[lcm]\nwatchdog_timeout = 1e9\n", "lcm.watchdog_timeout", "1000000000.0", "[0.02, 60.0]"),
+        ("[lcm]\nwatchdog_timeout = 1e9\n", "lcm.watchdog_timeout", "1e+09", "[0.02, 60.0]"),
         ("[lcm]\nwatchdog_timeout = 1e-9\n", "lcm.watchdog_timeout", "1e-09", "[0.02, 60.0]"),
-        ("[sensor]\nrate = 1e9\n", "sensor.rate", "1000000000.0", "[1.0, 10000.0]"),
-        ("[experiment]\ninitial_offset = [0.0, 1e200, 0.0]\n", r"experiment.initial_offset[1]", "1e+200",
+        ("[sensor]\nrate = 1e9\n", "sensor.rate", "1e+09", "[1.0, 10000.0]"),
+        ("[experiment]\ninitial_offset = [0.0, 1e200, 0.0]\n", "experiment.initial_offset[1]", "1e+200",
          "[-100.0, 100.0]"),
         ("[trajectory]\ntype = \"lemniscate\"\nangular_frequency = 1e12\n", "trajectory.angular_frequency",
-         "1000000000000.0", "(0.0, 1000.0]"),
+         "1e+12", "(0.0, 1000.0]"),
     ],
 )
 def test_implausible_values_are_rejected_naming_key_value_and_range(text, key, value, bounds):
-    pattern = f"'{key}': {value} is outside the plausible range {bounds}".replace(".", r"\.").replace(
-        "[", r"\[").replace("]", r"\]").replace("(", r"\(").replace("+", r"\+")
+    pattern = re.escape(f"'{key}': {value} is outside the plausible range {bounds}")
     with pytest.raises(ValueError, match=pattern):
         config.loads(text)
     with pytest.raises(ValueError, match=pattern):

@@ -300,7 +300,7 @@ class Lister {
   template <std::size_t N>
   void kind(const char* key, const std::string& field, const std::array<const char*, N>&,
             const char* meaning) {
-    keys.push_back({path_ + "." + key, "string", toml_quote(field), "-", meaning, ""});
+    keys.push_back({path_ + "." + key, "string", toml_quote(field), "-", meaning, "", "", ""});
     selector_ = key;
   }
   bool variant(const std::string&, const char* kind) {
@@ -308,7 +308,7 @@ class Lister {
     return true;
   }
   void preset(const char* key, const GroundParams& ground, const char* meaning) {
-    keys.push_back({path_ + "." + key, "string", toml_quote(ground.name), "-", meaning, ""});
+    keys.push_back({path_ + "." + key, "string", toml_quote(ground.name), "-", meaning, "", "", ""});
     applies_to_ = "default: the preset's value";
   }
   std::vector<ConfigKey> keys;

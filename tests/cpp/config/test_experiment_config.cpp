@@ -169,7 +169,7 @@ TEST(ExperimentConfig, EveryNumericKeyHasARangeThatItsDefaultsAndPresetsSatisfy)
     validate(c);
     ADD_FAILURE() << "rate = 1e9 accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sensor.rate': 1000000000.0 is outside the plausible range [1.0, 10000.0]"),
+    EXPECT_NE(std::string(e.what()).find("sensor.rate': 1e+09 is outside the plausible range [1.0, 10000.0]"),
               std::string::npos) << e.what();
   }
   // The markdown table has the range column.
