@@ -36,6 +36,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from vfo_py import atomic
 from vfo_py.trace import Trace
 
 __all__ = ["new_recording", "close_recording", "log_trace", "write_trace", "LiveLogger", "run_live", "main", "TIMELINE"]
@@ -123,9 +124,10 @@ def log_trace(trace: Trace, recording: Any, *, prefix: str = "") -> None:
 
 def write_trace(trace: Trace, path: str | Path, *, prefix: str = "", name: str = "vfo") -> Path:
     """:func:`log_trace` into a new ``.rrd`` file at ``path``; returns the path."""
-    rec = new_recording(name=name, save=path)
-    log_trace(trace, rec, prefix=prefix)
-    close_recording(rec)
+    with atomic.atomic_path(path) as tmp:  # a complete file or none, even on SIGINT
+        rec = new_recording(name=name, save=tmp)
+        log_trace(trace, rec, prefix=prefix)
+        close_recording(rec)
     return Path(path)
 
 
