@@ -10,6 +10,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "vfo/config/experiment_config.hpp"
+
 namespace vfo::bindings {
 
 void bind_math(pybind11::module_& m);
@@ -47,7 +49,8 @@ namespace vfo::bindings {
 /// and sets each given field, read-write fields, __repr__, __copy__ and __deepcopy__. `fields`
 /// names the bound fields in order. The constructor raises TypeError naming an unknown keyword
 /// or a value of the wrong type for its field, and ValueError when the struct's validator (the
-/// check the component that uses it runs at construction) rejects a value; both messages name
+/// check the component that uses it runs at construction) or the field's plausibility range (the
+/// structs of the configuration file, config_fields.hpp) rejects a value; both messages name
 /// the field. Assigning a field afterwards is checked when a component is built from the struct.
 template <typename T>
 class __attribute__((visibility("hidden"))) StructBinder {
@@ -96,6 +99,7 @@ class __attribute__((visibility("hidden"))) StructBinder {
                }
                T value = self.cast<T>();
                if (check) check(value);
+               if constexpr (has_plausibility_ranges<T>::value) check_plausible(value, name.c_str());
                return value;
              }));
     cls_.def("__repr__", [fields, name](const pybind11::object& self) {

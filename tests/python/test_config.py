@@ -142,6 +142,19 @@ def test_implausible_values_are_rejected_naming_key_value_and_range(text, key, v
     assert repr(c) == repr(config.paper())
 
 
+@pytest.mark.parametrize("name, field, bad, message", [
+    ("CircleParams", "speed", 1e308, "CircleParams.speed: 1e+308 is outside the plausible range (0.0, 10.0] m/s"),
+    ("VfoParams", "k1", 1e308, "VfoParams.k1: 1e+308 is outside the plausible range (0.0, 1000.0] 1/s"),
+    ("VisionSensorParams", "rate", 1e9, "VisionSensorParams.rate: 1e+09 is outside the plausible range [1.0, 10000.0]"),
+    ("LcmConfig", "watchdog_timeout", 1e-9, "LcmConfig.watchdog_timeout: 1e-09 is outside the plausible range"),
+])
+def test_parameter_structs_reject_implausible_values_at_construction(name, field, bad, message):
+    """`CircleParams(speed=1e308)` passed (issue 12) and then gave zero commands for ever."""
+    cls = getattr(vfo_py._core, name)
+    with pytest.raises(ValueError, match=re.escape(message)):
+        cls(**{field: bad})
+
+
 def test_plausibility_ranges_also_check_configs_built_in_code():
     c = config.paper()
     c.experiment.loop.controller.k1 = 1e308  # a struct field set from Python, not from TOML

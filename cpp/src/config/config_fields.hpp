@@ -311,7 +311,9 @@ template <typename V> void visit(V& v, LcmConfig& p) {
     "operator commands START, STOP, COMPENSATION_ON/OFF");
   v("wheel_state_channel", p.wheel_state_channel, "-", "wheel states, robot → station");
   v("watchdog_timeout", p.watchdog_timeout, "s", "no valid frame for this long: zero command, FAULT",
-    closed(0.02, 60.0, "≥ 20 ms: more than a 64 Hz frame period (1e-9 restarts the loop every frame); ≤ 60 s (1e9 switches the watchdog off)"));
+    closed(0.02, 60.0,
+           "≥ 20 ms: more than a 64 Hz frame period (1e-9 restarts the loop every frame); ≤ 60 s "
+           "(1e9 switches the watchdog off)"));
 }
 
 template <typename V> void visit(V& v, StationGuardParams& p) {

@@ -90,30 +90,38 @@ std::string range_text(const Range& r) {
   return (r.min_open ? "(" : "[") + toml_float(r.min) + ", " + toml_float(r.max) + (r.max_open ? ")" : "]");
 }
 
-void check_range(double x, const Range& r, const std::string& key, const char* unit) {
-  if (r.contains(x)) return;
-  std::string what = format_value(x) + " is outside the plausible range " + range_text(r);
+// `key` is a config key ("controller.k1": the message says "config key 'controller.k1': …") or,
+// for a parameter struct checked on its own, "VfoParams.k1" (`struct_field`).
+[[noreturn]] void out_of_range(const std::string& value, const Range& r, const std::string& key,
+                               const char* unit, bool struct_field) {
+  std::string what = value + " is outside the plausible range " + range_text(r);
   if (std::string(unit) != "-") what += std::string(" ") + unit;
-  bad_key(key, what + " (" + r.why + ")");
+  what += std::string(" (") + r.why + ")";
+  if (struct_field) throw std::invalid_argument(key + ": " + what);
+  bad_key(key, what);
+}
+void check_range(double x, const Range& r, const std::string& key, const char* unit, bool struct_field) {
+  if (!r.contains(x)) out_of_range(format_value(x), r, key, unit, struct_field);
+}
+void check_range(int x, const Range& r, const std::string& key, const char* unit, bool struct_field) {
+  if (!r.contains(x)) out_of_range(std::to_string(x), r, key, unit, struct_field);
 }
 // Every element of an array; booleans and strings have no range.
-void check_range(int x, const Range& r, const std::string& key, const char* unit) {
-  if (!r.contains(x)) bad_key(key, std::to_string(x) + " is outside the plausible range " + range_text(r) +
-                                       (std::string(unit) != "-" ? std::string(" ") + unit : "") + " (" +
-                                       r.why + ")");
-}
-void check_range(const Eigen::Vector3d& x, const Range& r, const std::string& key, const char* unit) {
-  for (Eigen::Index i = 0; i < 3; ++i) check_range(x[i], r, key + "[" + std::to_string(i) + "]", unit);
+void check_range(const Eigen::Vector3d& x, const Range& r, const std::string& key, const char* unit,
+                 bool struct_field) {
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    check_range(x[i], r, key + "[" + std::to_string(i) + "]", unit, struct_field);
+  }
 }
 void check_range(const std::vector<std::pair<double, double>>& x, const Range& r, const std::string& key,
-                 const char* unit) {
+                 const char* unit, bool struct_field) {
   for (std::size_t i = 0; i < x.size(); ++i) {
-    check_range(x[i].first, r, key + "[" + std::to_string(i) + "][0]", unit);
-    check_range(x[i].second, r, key + "[" + std::to_string(i) + "][1]", unit);
+    check_range(x[i].first, r, key + "[" + std::to_string(i) + "][0]", unit, struct_field);
+    check_range(x[i].second, r, key + "[" + std::to_string(i) + "][1]", unit, struct_field);
   }
 }
 template <typename T>
-void check_range(const T&, const Range& r, const std::string& key, const char*) {
+void check_range(const T&, const Range& r, const std::string& key, const char*, bool) {
   if (r.bounded()) bad_key(key, "a range on a field that is not a number (config_fields.hpp)");
 }
 void read_value(const toml::node& n, Eigen::Vector3d& out, const std::string& key) {
@@ -323,20 +331,24 @@ class Lister {
 struct GroundValues {
   std::vector<std::string> values;
   template <typename T>
-  void operator()(const char*, const T& field, const char*, const char*, const Range& = config_fields::kNoRange) {
+  void operator()(const char*, const T& field, const char*, const char*,
+                  const Range& = config_fields::kNoRange) {
     values.push_back(format_value(field));
   }
 };
 
 // Checks every field of a configuration against its range: of a file, of overrides and of a
-// configuration built in code (e.g. from Python).
+// configuration built in code (e.g. from Python). With `struct_field`, one parameter struct whose
+// fields are named "Struct.field".
 class RangeChecker {
  public:
+  RangeChecker() = default;
+  explicit RangeChecker(const char* struct_name) : path_(struct_name), struct_field_(true) {}
   void table(const char* path, const char*) { path_ = path; }
   template <typename T>
   void operator()(const char* key, const T& field, const char* unit, const char*,
                   const Range& range = config_fields::kNoRange) {
-    if (range.bounded()) check_range(field, range, path_ + "." + key, unit);
+    if (range.bounded()) check_range(field, range, path_ + "." + key, unit, struct_field_);
   }
   template <std::size_t N>
   void kind(const char*, const std::string&, const std::array<const char*, N>&, const char*) {}
@@ -345,6 +357,7 @@ class RangeChecker {
 
  private:
   std::string path_;
+  bool struct_field_ = false;
 };
 
 std::vector<std::string> ground_values(GroundParams g) {
@@ -603,6 +616,35 @@ void validate(const StationGuardParams& p) {
   require_in_range("StationGuardParams.max_frame_age", p.max_frame_age, 1e-3, 3600.0);
   require_in_range("StationGuardParams.frame_clock_drift", p.frame_clock_drift, 0.0, 1.0);
 }
+
+template <typename P>
+void check_plausible(const P& params, const char* struct_name) {
+  RangeChecker checker(struct_name);
+  P copy = params;  // the walk takes mutable fields; the checker only reads them
+  config_fields::visit(checker, copy);
+}
+
+#define VFO_CHECK_PLAUSIBLE(P) template void check_plausible<P>(const P&, const char*);
+VFO_CHECK_PLAUSIBLE(VfoParams)
+VFO_CHECK_PLAUSIBLE(RamseteParams)
+VFO_CHECK_PLAUSIBLE(LtvUnicycleParams)
+VFO_CHECK_PLAUSIBLE(KanayamaParams)
+VFO_CHECK_PLAUSIBLE(DflParams)
+VFO_CHECK_PLAUSIBLE(SkidSlipEstimatorParams)
+VFO_CHECK_PLAUSIBLE(SkidSlipObserverParams)
+VFO_CHECK_PLAUSIBLE(KalmanAxisParams)
+VFO_CHECK_PLAUSIBLE(Mtv3Params)
+VFO_CHECK_PLAUSIBLE(WheelParams)
+VFO_CHECK_PLAUSIBLE(GroundParams)
+VFO_CHECK_PLAUSIBLE(VisionSensorParams)
+VFO_CHECK_PLAUSIBLE(CircleParams)
+VFO_CHECK_PLAUSIBLE(LineParams)
+VFO_CHECK_PLAUSIBLE(SinusoidParams)
+VFO_CHECK_PLAUSIBLE(LemniscateParams)
+VFO_CHECK_PLAUSIBLE(LcmConfig)
+VFO_CHECK_PLAUSIBLE(StationGuardParams)
+VFO_CHECK_PLAUSIBLE(ScheduleParams)
+#undef VFO_CHECK_PLAUSIBLE
 
 void validate(const ExperimentConfig& config) {
   const ExperimentParams& p = config.experiment;

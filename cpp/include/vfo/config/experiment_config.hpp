@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "vfo/sim/experiment.hpp"
@@ -128,6 +129,37 @@ struct ConfigKey {
 /// Every key of the file format with its default (from default_experiment_config()), in file
 /// order; the trajectory keys of every type.
 std::vector<ConfigKey> config_keys();
+
+/// Checks the numeric fields of one parameter struct against their plausibility ranges (the
+/// ranges of config_keys(), from config_fields.hpp). Defined for the structs that
+/// has_plausibility_ranges marks (the tables of the configuration file).
+/// @throws std::invalid_argument "Struct.field: VALUE is outside the plausible range [a, b] …"
+template <typename P>
+void check_plausible(const P& params, const char* struct_name);
+
+template <typename P> struct has_plausibility_ranges : std::false_type {};
+#define VFO_HAS_RANGES(P) \
+  template <> struct has_plausibility_ranges<P> : std::true_type {};
+VFO_HAS_RANGES(VfoParams)
+VFO_HAS_RANGES(RamseteParams)
+VFO_HAS_RANGES(LtvUnicycleParams)
+VFO_HAS_RANGES(KanayamaParams)
+VFO_HAS_RANGES(DflParams)
+VFO_HAS_RANGES(SkidSlipEstimatorParams)
+VFO_HAS_RANGES(SkidSlipObserverParams)
+VFO_HAS_RANGES(KalmanAxisParams)
+VFO_HAS_RANGES(Mtv3Params)
+VFO_HAS_RANGES(WheelParams)
+VFO_HAS_RANGES(GroundParams)
+VFO_HAS_RANGES(VisionSensorParams)
+VFO_HAS_RANGES(CircleParams)
+VFO_HAS_RANGES(LineParams)
+VFO_HAS_RANGES(SinusoidParams)
+VFO_HAS_RANGES(LemniscateParams)
+VFO_HAS_RANGES(LcmConfig)
+VFO_HAS_RANGES(StationGuardParams)
+VFO_HAS_RANGES(ScheduleParams)
+#undef VFO_HAS_RANGES
 
 /// config_keys() as a Markdown document (configs/README.md is this text).
 std::string config_keys_markdown();
