@@ -155,6 +155,28 @@ def test_parameter_structs_reject_implausible_values_at_construction(name, field
         cls(**{field: bad})
 
 
+@pytest.mark.parametrize("program, toml, words", [
+    ("vfo-station", "[lcm]\nwatchdog_timeout = 1e9\n", ["lcm.watchdog_timeout", "1e+09", "[0.02, 60.0]"]),
+    ("vfo-station", "[lcm]\nwatchdog_timeout = 1e-9\n", ["lcm.watchdog_timeout", "1e-09", "[0.02, 60.0]"]),
+    ("vfo-robot-sim", "[sensor]\nrate = 1e9\n", ["sensor.rate", "1e+09", "[1.0, 10000.0]"]),
+    ("vfo-robot-sim", "[trajectory]\nspeed = 1e300\n", ["trajectory.speed", "1e+300"]),
+    ("vfo", "[controller]\nk1 = 1e308\n", ["controller.k1", "1e+308", "(0.0, 1000.0]"]),
+])
+def test_programs_refuse_an_implausible_config_in_one_line(tmp_path, program, toml, words):
+    import subprocess
+
+    from lcm_netns import program as find
+
+    cfg = tmp_path / "bad.toml"
+    cfg.write_text(toml, encoding="utf-8")
+    args = ["run", str(cfg), "--out", str(tmp_path / "out")] if program == "vfo" else ["--url", "memq://", "--config", str(cfg)]
+    res = subprocess.run([find(program), *args], cwd=tmp_path, capture_output=True, text=True, timeout=30)
+    lines = res.stderr.strip().splitlines()
+    assert res.returncode == 2 and len(lines) == 1, res.stderr
+    assert all(w in lines[0] for w in words), lines[0]
+    assert [p.name for p in tmp_path.iterdir()] == ["bad.toml"]  # nothing written
+
+
 def test_plausibility_ranges_also_check_configs_built_in_code():
     c = config.paper()
     c.experiment.loop.controller.k1 = 1e308  # a struct field set from Python, not from TOML
