@@ -26,6 +26,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -90,7 +91,8 @@ class Namespace:
 
     @classmethod
     def create(cls, name: str) -> "Namespace":
-        holder = subprocess.Popen([*unshare_command()[:1], "-n", "sleep", "infinity"])
+        # Run from a namespace in which we are root: a plain `unshare -n` (no new user namespace).
+        holder = subprocess.Popen([unshare_command()[0], "-n", "sleep", "infinity"])
         ns = cls(name, holder)
         # The holder is in its namespace once its netns link differs from ours.
         own = os.readlink("/proc/self/ns/net")
@@ -100,7 +102,7 @@ class Namespace:
                     break
             except OSError:
                 pass
-            subprocess.run(["sleep", "0.01"])
+            time.sleep(0.01)
         else:
             raise RuntimeError(f"namespace {name}: unshare did not start")
         _ip("link", "set", "lo", "up", ns=ns)
@@ -208,10 +210,10 @@ def netem_args(*, delay: float, jitter: float, loss: float, reorder: float = 0.0
 
 def apply_netem(ns: Namespace, dev: str, netem: list[str]) -> None:
     """``tc qdisc replace dev DEV root netem …`` inside `ns`."""
-    _ip_tc = ns.command(["tc", "qdisc", "replace", "dev", dev, "root", *netem])
-    proc = subprocess.run(_ip_tc, capture_output=True, text=True)
+    cmd = ns.command(["tc", "qdisc", "replace", "dev", dev, "root", *netem])
+    proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
-        raise RuntimeError(f"{' '.join(_ip_tc)}: {proc.stderr.strip()}")
+        raise RuntimeError(f"{' '.join(cmd)}: {proc.stderr.strip()}")
 
 
 def set_link(ns: Namespace | None, dev: str, up: bool) -> None:

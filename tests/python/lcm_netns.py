@@ -422,7 +422,7 @@ def _scenario_netfault(out: Path) -> dict[str, Any]:
     try:
         impairment = {k: params[k] for k in ("delay", "jitter", "loss")}
         if netem_mode:
-            spec = netns.netem_args(**impairment, seed=params["seed"])
+            spec = netns.netem_args(**impairment)  # (netem's own `seed` needs iproute2 ≥ 6.5)
             netns.apply_netem(hosts.station, hosts.station_if, spec)
             netns.apply_netem(hosts.robot, hosts.robot_if, spec)
         else:
