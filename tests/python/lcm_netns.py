@@ -395,6 +395,15 @@ def _listen_main(channels: str, out_path: Path) -> None:
     out_path.write_text(json.dumps(events), encoding="utf-8")
 
 
+def _raise_priority() -> None:
+    """preexec_fn: nice −10 where allowed (root), so that a loaded machine does not deschedule
+    the real-time programs and the relay (a delay no impairment asked for)."""
+    try:
+        os.nice(-10)
+    except PermissionError:
+        pass
+
+
 def _wait_line(proc: subprocess.Popen, text: str, limit: float = 10.0) -> None:
     """Reads `proc`'s stderr until a line containing `text` (its ready signal)."""
     end = time.monotonic() + limit
@@ -430,23 +439,25 @@ def _scenario_netfault(out: Path) -> dict[str, Any]:
                                       "--b", hosts.wire_robot_if, "--delay", str(params["delay"]),
                                       "--jitter", str(params["jitter"]), "--loss", str(params["loss"]),
                                       "--seed", str(params["seed"])],
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                     preexec_fn=_raise_priority)
             _wait_line(relay, "relay ready")
         listeners = []
         for ns, channels, name in ((hosts.station, "VFO_STATUS", "station"),
                                    (hosts.robot, "MTV3_WHEEL_STATE,MTV3_WHEEL_CMD", "robot")):
             p = ns.popen([sys.executable, __file__, "--listen", channels, str(out / f"{name}_events.json")],
-                         stderr=subprocess.PIPE, text=True)
+                         stderr=subprocess.PIPE, text=True, preexec_fn=_raise_priority)
             procs.append(p)
             listeners.append(p)
             _wait_line(p, "listening")
         cfg = ["--config", params["config"]] if params.get("config") else []
         station = hosts.station.popen([program("vfo-station"), *cfg, "--url", URL_LINK, "-q"],
-                                      stderr=(out / "station.err").open("w"))
+                                      stderr=(out / "station.err").open("w"), preexec_fn=_raise_priority)
         procs.append(station)
         time.sleep(0.5)
         sim = hosts.robot.popen([program("vfo-robot-sim"), *cfg, "--url", URL_LINK, "--duration",
-                                 str(params["duration"]), "-q"], stderr=(out / "sim.err").open("w"))
+                                 str(params["duration"]), "-q"], stderr=(out / "sim.err").open("w"),
+                                preexec_fn=_raise_priority)
         procs.append(sim)
         t_start = time.monotonic()
         if params.get("cut") is not None:

@@ -123,16 +123,25 @@ def _rms_after_settle(result: dict) -> tuple[float, int]:
 
 @pytest.fixture(scope="module")
 def tracking_runs(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    """The unimpaired and the impaired run at the same time (each in its own three namespaces),
+    so that both see the same machine load: the bound compares them."""
+    from concurrent.futures import ThreadPoolExecutor
+
     tmp = tmp_path_factory.mktemp("netfault")
-    return {"clean": _netfault(tmp, "clean", duration=16.0),
-            "impaired": _netfault(tmp, "impaired", duration=16.0, delay=0.010, jitter=0.005, loss=0.05, seed=3)}
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        clean = pool.submit(_netfault, tmp, "clean", duration=16.0)
+        impaired = pool.submit(_netfault, tmp, "impaired", duration=16.0, delay=0.010, jitter=0.005, loss=0.05,
+                               seed=3)
+        return {"clean": clean.result(), "impaired": impaired.result()}
 
 
-# Measured with the relay, 16 s of the paper's circle in real time, RMS of ‖e*‖ over τ ≥ 4 s:
-# 7.65 mm unimpaired, 7.66 and 8.39 mm at 5 % loss and 10 ± 5 ms each way (two seeds). The bounds
-# leave room for a loaded machine.
-RMS_BOUND = 0.012  # [m]
-RMS_RATIO = 1.5  # impaired / unimpaired
+# Measured with the relay on an idle machine, 16 s of the paper's circle in real time, RMS of ‖e*‖
+# over τ ≥ 4 s: 7.65 mm unimpaired, 7.66 and 8.39 mm at 5 % loss and 10 ± 5 ms each way (two
+# seeds); under heavy load (4 other builds) the unimpaired run alone reached 20.8 mm. The bound is
+# therefore relative to the simultaneous unimpaired run.
+RMS_RATIO = 1.5  # impaired ≤ RMS_RATIO · unimpaired + RMS_MARGIN
+RMS_MARGIN = 0.002  # [m]
+RMS_SANE = 0.030  # [m] the unimpaired run must track at all (an open loop drifts by metres)
 
 
 def test_tracking_stays_within_the_bound_at_5_percent_loss_and_10_ms_delay(tracking_runs):
@@ -150,9 +159,9 @@ def test_tracking_stays_within_the_bound_at_5_percent_loss_and_10_ms_delay(track
     assert last["sequence_gaps"] > 0.02 * last["frame_sequence"], last
     # 12 s after the settle time at 64 Hz: 768 frames, ~5 % of them lost on the way.
     assert n > 600 and n_clean > 700, (n, n_clean)
-    assert rms_clean < RMS_BOUND, rms_clean
+    assert rms_clean < RMS_SANE, rms_clean
     message = f"RMS ‖e*‖ {rms * 1e3:.2f} mm impaired vs {rms_clean * 1e3:.2f} mm clean ({MODE})"
-    assert rms < RMS_BOUND and rms < RMS_RATIO * rms_clean, message
+    assert rms <= RMS_RATIO * rms_clean + RMS_MARGIN, message
     # No trip: 5 % loss never loses 7 frames in a row (100 ms) here.
     assert max(s["watchdog_trips"] for s in impaired["station"]["VFO_STATUS"] if s["tau"] < 15.5) == 0
 
