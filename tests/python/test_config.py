@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -111,6 +112,76 @@ def test_bad_values_are_rejected_naming_the_parameter(text, parameter):
         config.loads(text)
     with pytest.raises(ValueError, match=parameter):
         vfo_py._core.parse_experiment_config(text)
+
+
+# Issue 12, "accepted silently": values each component's own check (> 0, finite) let through,
+# caught by the key's plausibility range (config_fields.hpp) with the key, the value and the range.
+@pytest.mark.parametrize(
+    "text, key, value, bounds",
+    [
+        ("[controller]\nk1 = 1e308\n", "controller.k1", "1e+308", "(0.0, 1000.0]"),
+        ("[trajectory]\nspeed = 1e300\n", "trajectory.speed", "1e+300", "(0.0, 10.0]"),
+        ("[lcm]\nwatchdog_timeout = 1e9\n", "lcm.watchdog_timeout", "1e+09", "[0.02, 60.0]"),
+        ("[lcm]\nwatchdog_timeout = 1e-9\n", "lcm.watchdog_timeout", "1e-09", "[0.02, 60.0]"),
+        ("[sensor]\nrate = 1e9\n", "sensor.rate", "1e+09", "[1.0, 10000.0]"),
+        ("[experiment]\ninitial_offset = [0.0, 1e200, 0.0]\n", "experiment.initial_offset[1]", "1e+200",
+         "[-100.0, 100.0]"),
+        ("[trajectory]\ntype = \"lemniscate\"\nangular_frequency = 1e12\n", "trajectory.angular_frequency",
+         "1e+12", "(0.0, 1000.0]"),
+    ],
+)
+def test_implausible_values_are_rejected_naming_key_value_and_range(text, key, value, bounds):
+    pattern = re.escape(f"'{key}': {value} is outside the plausible range {bounds}")
+    with pytest.raises(ValueError, match=pattern):
+        config.loads(text)
+    with pytest.raises(ValueError, match=pattern):
+        vfo_py._core.parse_experiment_config(text)
+    c = config.paper()
+    with pytest.raises(ValueError, match="plausible range"):  # an override: nothing changes
+        config.apply_overrides_text(c, text)
+    assert repr(c) == repr(config.paper())
+
+
+@pytest.mark.parametrize("name, field, bad, message", [
+    ("CircleParams", "speed", 1e308, "CircleParams.speed: 1e+308 is outside the plausible range (0.0, 10.0] m/s"),
+    ("VfoParams", "k1", 1e308, "VfoParams.k1: 1e+308 is outside the plausible range (0.0, 1000.0] 1/s"),
+    ("VisionSensorParams", "rate", 1e9, "VisionSensorParams.rate: 1e+09 is outside the plausible range [1.0, 10000.0]"),
+    ("LcmConfig", "watchdog_timeout", 1e-9, "LcmConfig.watchdog_timeout: 1e-09 is outside the plausible range"),
+])
+def test_parameter_structs_reject_implausible_values_at_construction(name, field, bad, message):
+    """`CircleParams(speed=1e308)` passed (issue 12) and then gave zero commands for ever."""
+    cls = getattr(vfo_py._core, name)
+    with pytest.raises(ValueError, match=re.escape(message)):
+        cls(**{field: bad})
+
+
+@pytest.mark.parametrize("program, toml, words", [
+    ("vfo-station", "[lcm]\nwatchdog_timeout = 1e9\n", ["lcm.watchdog_timeout", "1e+09", "[0.02, 60.0]"]),
+    ("vfo-station", "[lcm]\nwatchdog_timeout = 1e-9\n", ["lcm.watchdog_timeout", "1e-09", "[0.02, 60.0]"]),
+    ("vfo-robot-sim", "[sensor]\nrate = 1e9\n", ["sensor.rate", "1e+09", "[1.0, 10000.0]"]),
+    ("vfo-robot-sim", "[trajectory]\nspeed = 1e300\n", ["trajectory.speed", "1e+300"]),
+    ("vfo", "[controller]\nk1 = 1e308\n", ["controller.k1", "1e+308", "(0.0, 1000.0]"]),
+])
+def test_programs_refuse_an_implausible_config_in_one_line(tmp_path, program, toml, words):
+    import subprocess
+
+    from lcm_netns import program as find
+
+    cfg = tmp_path / "bad.toml"
+    cfg.write_text(toml, encoding="utf-8")
+    args = ["run", str(cfg), "--out", str(tmp_path / "out")] if program == "vfo" else ["--url", "memq://", "--config", str(cfg)]
+    res = subprocess.run([find(program), *args], cwd=tmp_path, capture_output=True, text=True, timeout=30)
+    lines = res.stderr.strip().splitlines()
+    assert res.returncode == 2 and len(lines) == 1, res.stderr
+    assert all(w in lines[0] for w in words), lines[0]
+    assert [p.name for p in tmp_path.iterdir()] == ["bad.toml"]  # nothing written
+
+
+def test_plausibility_ranges_also_check_configs_built_in_code():
+    c = config.paper()
+    c.experiment.loop.controller.k1 = 1e308  # a struct field set from Python, not from TOML
+    with pytest.raises(ValueError, match=r"controller\.k1.*plausible range"):
+        vfo_py._core.validate_config(c)
 
 
 def test_syntax_error_is_a_value_error():
