@@ -19,20 +19,16 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import lcm_netns  # noqa: E402
-from lcm_netns import URL, URL_RX, _setup_network, _start, _stop, lcm_tool, program  # noqa: E402
+from lcm_netns import URL, URL_RX, _start, _stop, lcm_tool, program  # noqa: E402
+from vfo_py import netns  # noqa: E402
 
 START_UTIME = "1700000000000000"
 
 
 def run_scenario(name: str, out_dir: Path, timeout: float = 90.0) -> dict[str, Any]:
     """Runs scenario ``name`` of this file in a fresh network namespace; returns its result.json."""
-    unshare = shutil.which("unshare")
-    if unshare is None:
-        raise RuntimeError("unshare (util-linux) is required for the LCM integration tests")
     out_dir.mkdir(parents=True, exist_ok=True)
-    flags = ["-n"] if os.geteuid() == 0 else ["-r", "-n"]
-    proc = subprocess.run([unshare, *flags, sys.executable, __file__, name, str(out_dir)],
-                          capture_output=True, text=True, timeout=timeout, env=os.environ.copy())
+    proc = netns.run_private(__file__, [name, str(out_dir)], timeout=timeout)
     (out_dir / "helper.log").write_text(proc.stdout + proc.stderr, encoding="utf-8")
     if proc.returncode != 0:
         raise RuntimeError(f"scenario {name} failed (rc {proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
@@ -224,5 +220,5 @@ SCENARIOS = {"schedule_auth": _scenario_schedule_auth, "auth": _scenario_auth, "
 
 if __name__ == "__main__":
     name, out_dir = sys.argv[1], Path(sys.argv[2])
-    _setup_network()
+    netns.setup_loopback()
     (out_dir / "result.json").write_text(json.dumps(SCENARIOS[name](out_dir)), encoding="utf-8")
