@@ -13,3 +13,9 @@ target_link_libraries(vfo_bench PRIVATE vfo::warnings)
 add_executable(vfo_lcm_peer ${CMAKE_CURRENT_SOURCE_DIR}/lcm/vfo_lcm_peer.cpp)
 target_link_libraries(vfo_lcm_peer PRIVATE vfo::core vfo::lcm_types)
 target_link_libraries(vfo_lcm_peer PRIVATE vfo::warnings)
+
+# vfo_lcm_echo: the bare LCM echo (receive a frame, publish the station's reply size back) whose
+# round trip is the floor of the station's (bench/lcm/run_lcm.py --rtt-only).
+add_executable(vfo_lcm_echo ${CMAKE_CURRENT_SOURCE_DIR}/lcm/vfo_lcm_echo.cpp)
+target_link_libraries(vfo_lcm_echo PRIVATE vfo::lcm_types)
+target_link_libraries(vfo_lcm_echo PRIVATE vfo::warnings)

@@ -19,3 +19,19 @@ add_custom_target(vfo_lcm_python ALL DEPENDS ${vfo_lcm_python_sources})
 if(SKBUILD)
   install(FILES ${vfo_lcm_python_sources} ${CMAKE_CURRENT_SOURCE_DIR}/__init__.py DESTINATION vfo_lcm)
 endif()
+
+# Java types for lcm-spy (`vfo spy`): lcm-gen --java, compiled against the wheel's lcm.jar into
+# vfo_types.jar, installed in the Python package (vfo_py/java). Optional: without a JDK there is
+# no jar, and `vfo spy` says so.
+find_package(Java 1.8 COMPONENTS Development)
+if(Java_FOUND AND TARGET lcm-java)
+  include(UseJava)
+  lcm_wrap_types(JAVA_SOURCES vfo_lcm_java_sources ${VFO_LCM_TYPES})
+  add_jar(vfo_lcm_java SOURCES ${vfo_lcm_java_sources} INCLUDE_JARS lcm-java OUTPUT_NAME vfo_types)
+  if(SKBUILD)
+    install_jar(vfo_lcm_java DESTINATION vfo_py/java)
+  endif()
+  message(STATUS "Java types for lcm-spy: vfo_types.jar (${Java_JAVAC_EXECUTABLE})")
+else()
+  message(STATUS "No JDK (javac) found: the Java types for lcm-spy (vfo spy) are not built")
+endif()

@@ -16,9 +16,16 @@ same set-up as tests/python/lcm_netns.py).
    wakes, at the same priority: the machine's own scheduling stalls, which bound every p99 below.
 3. Confirmation: ``--duration`` s (60) at 1 kHz (the target) and at the best rate of the sweep; if
    that misses a frame, the next lower rate of the sweep, and so on.
+4. Round trip against its floor (``--echo``, issue 13): vfo_lcm_peer at ``--rtt-rate`` against
+   (a) bench/lcm/vfo_lcm_echo, a bare LCM peer that answers each frame with a wheel command of the
+   station's size and nothing else, and (b) vfo-station; both at normal priority, then both
+   real-time (the echo under chrt -f 50, the station with --realtime --rt-priority 50, the peer
+   under chrt -f 50 in this pair). The four set-ups alternate for ``--rtt-rounds`` rounds of
+   ``--rtt-duration`` s each, so a change of the machine's load hits all of them alike; p50/p99
+   of the pooled round trips and the ratios station / echo. ``--rtt-only`` runs just this.
 
     python bench/lcm/run_lcm.py --bin-dir build/cpp/apps --peer build/bench/vfo_lcm_peer \
-        [--duration 60] [--priority normal|fifo] [--json out.json]
+        [--echo build/bench/vfo_lcm_echo [--rtt-only]] [--duration 60] [--priority normal|fifo] [--json out.json]
 
 Benchmarks, not tests: a missed target is reported, never an error.
 """
@@ -27,6 +34,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import shutil
 import signal
@@ -139,11 +147,78 @@ def _peer_run(bin_dir: Path, peer: Path, tmp: Path, rate: float, duration: float
     return res
 
 
+def _quantile(sorted_ns: list[int], p: float) -> float:
+    """Nearest-rank quantile [ns → s] (as vfo_lcm_peer)."""
+    if not sorted_ns:
+        return float("nan")
+    k = max(1, math.ceil(p * len(sorted_ns)))
+    return 1e-9 * sorted_ns[min(len(sorted_ns), k) - 1]
+
+
+#: The set-ups of the round-trip comparison: (name, responder, real-time).
+RTT_SETUPS = (("echo", "echo", False), ("station", "station", False),
+              ("echo_fifo", "echo", True), ("station_realtime", "station", True))
+
+
+def _rtt_compare(bin_dir: Path, peer: Path, echo: Path, tmp: Path, rate: float, duration: float,
+                 rounds: int) -> dict[str, Any]:
+    """Section 4: the station's round trip beside a bare LCM echo's, alternating set-ups."""
+    fifo = _prefix("fifo")
+    samples: dict[str, list[int]] = {name: [] for name, _, _ in RTT_SETUPS}
+    sent = {name: 0 for name, _, _ in RTT_SETUPS}
+    notes: dict[str, str] = {}
+    load0 = _loadavg()
+    for r in range(rounds):
+        for name, responder, rt in RTT_SETUPS:
+            err = tmp / f"rtt_{name}_{r}.err"
+            if responder == "echo":
+                cmd = (fifo if rt else []) + [str(echo), "--url", URL_RX]
+            else:
+                cmd = [str(bin_dir / "vfo-station"), "--url", URL_RX, "-q"] + \
+                      (["--realtime", "--rt-priority", "50"] if rt else [])
+            proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err.open("w"))
+            time.sleep(0.5)
+            dump = tmp / f"rtt_{name}_{r}.txt"
+            subprocess.run((fifo if rt else []) + [str(peer), "--url", URL_RX, "--rate", f"{rate:g}",
+                            "--duration", f"{duration:g}", "--drain", "0.2", "--rtt-dump", str(dump)],
+                           capture_output=True, text=True, timeout=duration + 60)
+            _stop(proc)
+            values = [int(v) for v in dump.read_text().split()] if dump.exists() else []
+            sent[name] += len(values)
+            samples[name] += [v for v in values if v >= 0]
+            if rt and responder == "station" and r == 0:
+                notes[name] = " | ".join(ln for ln in err.read_text().splitlines() if "real-time" in ln)
+    out: dict[str, Any] = {"what": "vfo_lcm_peer frame published -> its command received (monotonic)",
+                           "rate_hz": rate, "round_s": duration, "rounds": rounds, "load_average_start": load0}
+    for name, _, _ in RTT_SETUPS:
+        v = sorted(samples[name])
+        out[name] = {"frames": sent[name], "answered": len(v), "p50_s": _quantile(v, 0.5),
+                     "p99_s": _quantile(v, 0.99), "max_s": _quantile(v, 1.0)}
+    for station, floor in (("station", "echo"), ("station_realtime", "echo_fifo")):
+        out[f"{station}_over_{floor}_p50"] = out[station]["p50_s"] / out[floor]["p50_s"]
+        out[f"{station}_over_{floor}_p99"] = out[station]["p99_s"] / out[floor]["p99_s"]
+    out["station_realtime_over_echo_p50"] = out["station_realtime"]["p50_s"] / out["echo"]["p50_s"]
+    out["station_realtime_stderr"] = notes.get("station_realtime", "")
+    out["load_average_end"] = _loadavg()
+    for name, _, _ in RTT_SETUPS:
+        o = out[name]
+        print(f"  rtt {name:17s}: p50 {1e6 * o['p50_s']:7.1f} µs  p99 {1e6 * o['p99_s']:7.1f} µs  "
+              f"({o['answered']}/{o['frames']} answered)", flush=True)
+    print(f"  station / echo p50 {out['station_over_echo_p50']:.2f}x, realtime pair "
+          f"{out['station_realtime_over_echo_fifo_p50']:.2f}x", flush=True)
+    return out
+
+
 def inside(args: argparse.Namespace) -> dict[str, Any]:
     subprocess.run(["ip", "link", "set", "lo", "up"], check=True)
     subprocess.run(["ip", "route", "add", "224.0.0.0/4", "dev", "lo"], check=True)
     PRIORITY[:] = _prefix(args.priority)
     bin_dir, peer = Path(args.bin_dir), Path(args.peer)
+    if args.rtt_only:
+        with tempfile.TemporaryDirectory() as td:
+            return {"url": URL_RX, "cpus": os.cpu_count(),
+                    "rtt_compare": _rtt_compare(bin_dir, peer, Path(args.echo), Path(td), args.rtt_rate,
+                                                args.rtt_duration, args.rtt_rounds)}
     rates = [float(r) for r in args.rates.split(",")]
     out: dict[str, Any] = {"priority": args.priority, "url": URL_RX, "cpus": os.cpu_count(), "load_average_start": _loadavg(),
                            "duration_s": args.duration, "sweep_duration_s": args.sweep_duration}
@@ -175,6 +250,9 @@ def inside(args: argparse.Namespace) -> dict[str, Any]:
         out["confirm"] = confirm
         held = [c["rate_hz"] for c in confirm if c["no_missed_frame"]]
         out["sustained_rate_hz"] = max(held) if held else 0.0
+        if args.echo:
+            out["rtt_compare"] = _rtt_compare(bin_dir, peer, Path(args.echo), tmp, args.rtt_rate, args.rtt_duration,
+                                              args.rtt_rounds)
     out["load_average_end"] = _loadavg()
     return out
 
@@ -192,6 +270,11 @@ def main() -> int:
                    help="scheduling of station, robot and peer: normal, or SCHED_FIFO 50 (chrt -f 50)")
     p.add_argument("--stall-probe", type=float, default=10.0,
                    help="first, 1 ms sleeps for this long [s] to see how long the machine stalls us (0: none)")
+    p.add_argument("--echo", help="bench/lcm/vfo_lcm_echo: also measure the round trip beside a bare LCM echo")
+    p.add_argument("--rtt-only", action="store_true", help="only the round-trip comparison (needs --echo)")
+    p.add_argument("--rtt-rate", type=float, default=200.0, help="round-trip comparison: frame rate [Hz]")
+    p.add_argument("--rtt-duration", type=float, default=5.0, help="round-trip comparison: each run [s]")
+    p.add_argument("--rtt-rounds", type=int, default=3, help="round-trip comparison: rounds of the four set-ups")
     p.add_argument("--json", help="write the results here")
     p.add_argument("--inside", action="store_true", help=argparse.SUPPRESS)
     args = p.parse_args()
@@ -207,7 +290,11 @@ def main() -> int:
     if unshare is None:
         print("run_lcm: unshare (util-linux) is required", file=sys.stderr)
         return 2
-    for exe in (Path(args.bin_dir) / "vfo-station", Path(args.bin_dir) / "vfo-robot-sim", Path(args.peer)):
+    if args.rtt_only and not args.echo:
+        print("run_lcm: --rtt-only needs --echo", file=sys.stderr)
+        return 2
+    for exe in (Path(args.bin_dir) / "vfo-station", Path(args.bin_dir) / "vfo-robot-sim", Path(args.peer),
+                *([Path(args.echo)] if args.echo else [])):
         if not exe.is_file():
             print(f"run_lcm: {exe} not found", file=sys.stderr)
             return 2

@@ -2,12 +2,12 @@
 # MTv3 and camera). `pip install .` puts them on PATH (scikit-build-core's scripts directory).
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(vfo-station station_main.cpp)
+add_executable(vfo-station station_main.cpp realtime.cpp)
 target_link_libraries(vfo-station PRIVATE vfo::lcm_driver CLI11::CLI11)
 target_link_libraries(vfo-station PRIVATE vfo::warnings)
 target_compile_definitions(vfo-station PRIVATE VFO_VERSION="${PROJECT_VERSION}")
 
-add_executable(vfo-robot-sim robot_sim_main.cpp)
+add_executable(vfo-robot-sim robot_sim_main.cpp realtime.cpp)
 target_link_libraries(vfo-robot-sim PRIVATE vfo::lcm_driver CLI11::CLI11)
 target_link_libraries(vfo-robot-sim PRIVATE vfo::warnings)
 target_compile_definitions(vfo-robot-sim PRIVATE VFO_VERSION="${PROJECT_VERSION}")

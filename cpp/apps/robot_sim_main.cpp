@@ -19,6 +19,7 @@
 #include <CLI/CLI.hpp>
 
 #include "lcm_cli.hpp"
+#include "realtime.hpp"
 #include "vfo/config/experiment_config.hpp"
 #include "vfo/lcm/channels.hpp"
 #include "vfo/lcm/clock.hpp"
@@ -85,6 +86,8 @@ int main(int argc, char** argv) {
                  "board watchdog: no command for this long stops the wheels [ms]")->capture_default_str();
   app.add_option("--blackout", blackouts, "START:DURATION [s]: the camera publishes nothing then (repeatable)");
   app.add_option("--start-utime", start_utime, "utime of the first exposure [us] (default: wall clock)");
+  vfo::cli::RealtimeOptions realtime;
+  vfo::cli::add_realtime_options(app, realtime);
   if (const int rc = vfo::cli::parse_command_line(app, argc, argv, "vfo-robot-sim"); rc >= 0) return rc;
 
   lcm_t* lcm = nullptr;
@@ -119,6 +122,7 @@ int main(int argc, char** argv) {
     if (lcm_subscribe(lcm, lc.command_channel.c_str(), &on_command, &robot) == nullptr) {
       throw std::runtime_error("LCM: cannot subscribe to '" + lc.command_channel + "'");
     }
+    vfo::cli::apply_realtime(realtime, "vfo-robot-sim");
 
     struct sigaction sa {};
     sa.sa_handler = on_signal;

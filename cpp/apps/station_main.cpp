@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "lcm_cli.hpp"
+#include "realtime.hpp"
 #include "vfo/config/experiment_config.hpp"
 #include "vfo/lcm/station_config.hpp"
 #include "vfo/lcm/station_core.hpp"
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
   const auto* watchdog_option = app.add_option("--watchdog-timeout", watchdog_timeout, watchdog_help);
   app.add_option("--fault-rate", options.fault_rate, "zero-command rate while in FAULT [Hz]")->capture_default_str();
   app.add_flag("--wait-start", wait_start, "do not track until a START command arrives");
+  vfo::cli::RealtimeOptions realtime;
+  vfo::cli::add_realtime_options(app, realtime);
   if (const int rc = vfo::cli::parse_command_line(app, argc, argv, "vfo-station"); rc >= 0) return rc;
 
   try {
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
 
     const auto core = vfo::make_station_core(config, station);
     vfo::StationDriver driver(*core, options);
+    vfo::cli::apply_realtime(realtime, "vfo-station");  // after every check: LCM is open
 
     struct sigaction sa {};
     sa.sa_handler = on_signal;

@@ -1,6 +1,6 @@
 """The ``vfo`` console program: a thin layer over :mod:`vfo_py.experiment`, :mod:`vfo_py.plots`,
-:mod:`vfo_py.report`, :mod:`vfo_py.replay`, :mod:`vfo_py.view` and :mod:`vfo_py.station_command`.
-No logic lives here. Bad input (a missing file, a bad key) is one line on stderr and exit status 2."""
+:mod:`vfo_py.report`, :mod:`vfo_py.replay`, :mod:`vfo_py.view`, :mod:`vfo_py.station_command` and
+:mod:`vfo_py.spy`. No logic lives here. Bad input (a missing file, a bad key) is one line on stderr and exit status 2."""
 
 from __future__ import annotations
 
@@ -146,6 +146,12 @@ def _view(args: argparse.Namespace) -> int:
     return view.run_args(args)
 
 
+def _spy(args: argparse.Namespace) -> int:
+    from vfo_py import spy
+
+    return spy.run_args(args)
+
+
 def _cmd(args: argparse.Namespace) -> int:
     from vfo_py import station_command
 
@@ -257,6 +263,12 @@ def build_parser() -> argparse.ArgumentParser:
     schedule = sub.add_parser("schedule", help="drive a --wait-start vfo-station through a config's Table 1 schedule in frame time")
     add_schedule_arguments(schedule)
     schedule.set_defaults(func=_schedule)
+
+    from vfo_py.spy import add_arguments as add_spy_arguments
+
+    spy = sub.add_parser("spy", help="lcm-spy with the vfo message types (needs java and a display)")
+    add_spy_arguments(spy)
+    spy.set_defaults(func=_spy)
     return parser
 
 

@@ -6,6 +6,13 @@ TOML — and every recomputed wheel command that answers a frame is compared, bi
 the command the live station published for that frame (matched by frame sequence and utime).
 For a log written by the same version and configuration the largest difference is exactly zero.
 
+Commands the station sent because frames stopped arriving (its wall-clock watchdog: zero
+set-points, source WATCHDOG, answering no frame) depend on when the station looked at its clock,
+which the log's frames do not say: they cannot be recomputed, and the replay counts them apart
+(``watchdog_commands``; ``watchdog_trips``: FAULTs in the recorded status) instead of comparing them. The frame-driven
+consequences of such a trip (the first frame back is stale in frame time, the loop re-initialises)
+are recomputed and compared as every other frame's command.
+
 The station's watchdog timeout and start mode are read from the log's first status message; the
 configuration's identity is checked against the hash the station published. The recorded
 statuses become a :class:`vfo_py.trace.Trace`, so ``vfo replay LOG --out DIR`` draws the same
@@ -60,6 +67,9 @@ class ReplayResult:
         latency_samples: the latencies behind ``latency`` [s].
         runs: one result per station run in the log (empty for a single run's own result).
         truncated: the log's last event was cut off (left out).
+        watchdog_commands: recorded zero commands of the station's wall-clock watchdog (source
+            WATCHDOG, no frame): not recomputable from the log, so not compared.
+        watchdog_trips: the times the recorded status entered FAULT (a trip of the watchdog).
     """
 
     frames: int
@@ -77,6 +87,8 @@ class ReplayResult:
     latency_samples: list[float] = dataclasses.field(default_factory=list, repr=False)
     runs: list["ReplayResult"] = dataclasses.field(default_factory=list, repr=False)
     truncated: bool = False
+    watchdog_commands: int = 0
+    watchdog_trips: int = 0
 
     @property
     def config_matches(self) -> bool:
@@ -110,6 +122,8 @@ class ReplayResult:
             f"frames {self.frames}, commands compared {self.compared}, "
             f"max |recorded - recomputed| {self.max_abs_diff:.3g} rad/s, mismatches {self.mismatches}, "
             f"missing in log {self.missing_in_log}, missing in replay {self.missing_in_replay}",
+            f"watchdog (wall-clock) commands, not recomputable: {self.watchdog_commands}"
+            f" (not compared; FAULT {self.watchdog_trips} time(s) in the recorded status)",
             f"config hash recorded {self.config_hash_recorded:#018x} replay {self.config_hash_replay:#018x}"
             f" ({'same' if self.config_matches else 'DIFFERENT'}), watchdog {self.watchdog_timeout:g} s",
             f"station latency over {int(lat['count'])} frames: median {1e3 * lat['median']:.3f} ms, "
@@ -281,6 +295,7 @@ def _replay_run(events: list[tuple[str, bytes]], begin: int, end: int, ch: dict[
     recorded: dict[tuple[int, int], tuple[float, float]] = {}
     recomputed: dict[tuple[int, int], tuple[float, float]] = {}
     frames = 0
+    watchdog_commands = 0
     for i in range(feed_from, last + 1):
         channel, data = events[i]
         if channel == ch["vision"]:
@@ -297,7 +312,11 @@ def _replay_run(events: list[tuple[str, bytes]], begin: int, end: int, ch: dict[
             core.handle_station_command(data)
         elif channel == ch["command"] and i >= begin:
             cmd = _decode(vfo_lcm.mtv3_wheel_cmd_t, data)
-            if cmd is not None and cmd.frame_sequence >= 0:
+            if cmd is None:
+                continue
+            if cmd.frame_sequence < 0 and cmd.source == vfo_lcm.mtv3_wheel_cmd_t.SOURCE_WATCHDOG:
+                watchdog_commands += 1
+            if cmd.frame_sequence >= 0:
                 recorded[(cmd.frame_sequence, cmd.utime)] = (cmd.omega_left, cmd.omega_right)
 
     common = recorded.keys() & recomputed.keys()
@@ -315,6 +334,9 @@ def _replay_run(events: list[tuple[str, bytes]], begin: int, end: int, ch: dict[
         if s.frame_sequence >= 0 and s.state == vfo_lcm.vfo_status_t.STATE_RUNNING:
             by_frame[s.frame_sequence] = s
     rows = [by_frame[k] for k in sorted(by_frame)]
+    fault = vfo_lcm.vfo_status_t.STATE_FAULT
+    watchdog_trips = sum(1 for (_, a), (_, b) in zip([(0, None)] + decoded_status, decoded_status)
+                         if b.state == fault and (a is None or a.state != fault))
     signals = {name: np.array([getattr(s, name) for s in rows], dtype=float) for name in _STATUS_FIELDS}
     latencies = [s.last_latency for s in rows if s.last_latency > 0.0]
     return ReplayResult(
@@ -331,6 +353,8 @@ def _replay_run(events: list[tuple[str, bytes]], begin: int, end: int, ch: dict[
         status=signals,
         first_frame=min(recorded)[0] if recorded else -1,
         latency_samples=latencies,
+        watchdog_commands=watchdog_commands,
+        watchdog_trips=watchdog_trips,
     )
 
 
@@ -354,6 +378,8 @@ def _combine(runs: list[ReplayResult], *, truncated: bool) -> ReplayResult:
         latency_samples=samples,
         runs=runs,
         truncated=truncated,
+        watchdog_commands=sum(r.watchdog_commands for r in runs),
+        watchdog_trips=sum(r.watchdog_trips for r in runs),
     )
 
 

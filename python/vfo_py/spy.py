@@ -1,0 +1,114 @@
+"""``vfo spy``: LCM's lcm-spy with the vfo message types on its classpath.
+
+lcm-spy (``lcm.spy.Spy`` in the lcm wheel's ``lcm.jar``) decodes every message whose Java class
+it finds on the classpath. The build generates those classes from ``lcm_types/*.lcm`` (``lcm-gen
+--java``, compiled by Debian's JDK) into ``vfo_py/java/vfo_types.jar``; without a JDK at build
+time there is no jar, and ``vfo spy`` says so. Running it needs ``java`` (a JRE) and a display.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+from typing import Sequence
+
+__all__ = ["SpyError", "types_jar", "lcm_jar", "java_executable", "spy_command", "main"]
+
+#: The class lcm-spy starts from.
+SPY_CLASS = "lcm.spy.Spy"
+
+
+class SpyError(RuntimeError):
+    """Something ``vfo spy`` needs is missing; the message says what and how to get it."""
+
+
+def types_jar() -> Path:
+    """The vfo message types for Java, installed with the package."""
+    jar = Path(__file__).resolve().parent / "java" / "vfo_types.jar"
+    if not jar.is_file():
+        raise SpyError(f"the Java message types are not installed ({jar} is missing): the package was built "
+                       "without a JDK; install one (apt-get install default-jdk-headless) and reinstall (make install)")
+    return jar
+
+
+def lcm_jar() -> Path:
+    """``lcm.jar`` of the lcm wheel (``site-packages/share/java/lcm.jar``)."""
+    import lcm
+
+    jar = Path(lcm.__file__).resolve().parent.parent / "share" / "java" / "lcm.jar"
+    if not jar.is_file():
+        raise SpyError(f"lcm.jar of the lcm wheel not found at {jar} (pip install lcm==1.5.3)")
+    return jar
+
+
+def java_executable(java: str | None = None) -> str:
+    """``java`` from ``--java``, ``$JAVA_HOME/bin`` or PATH."""
+    if java is not None:
+        found = shutil.which(java)
+        if found is None:
+            raise SpyError(f"no Java runtime at {java}")
+        return found
+    home = os.environ.get("JAVA_HOME")
+    if home and (Path(home) / "bin" / "java").is_file():
+        return str(Path(home) / "bin" / "java")
+    found = shutil.which("java")
+    if found is None:
+        raise SpyError("java not found on PATH: lcm-spy needs a Java runtime "
+                       "(apt-get install default-jre, or set JAVA_HOME or --java)")
+    return found
+
+
+def spy_command(*, url: str, java: str | None = None) -> list[str]:
+    """The lcm-spy command line for ``url`` with lcm.jar and the vfo types on the classpath."""
+    classpath = os.pathsep.join([str(lcm_jar()), str(types_jar())])
+    # IPv4: LCM's multicast group; a dual-stack JVM may not join it.
+    return [java_executable(java), "-Djava.net.preferIPv4Stack=true", "-cp", classpath, SPY_CLASS,
+            f"--lcm-url={url}"]
+
+
+def _default_url(config: str | None) -> str:
+    from vfo_py import _core
+
+    if config is None:
+        return str(_core.LcmConfig().url)
+    from vfo_py import config as config_io
+
+    if not Path(config).is_file():
+        raise FileNotFoundError(f"no config file at {config}")
+    return str(config_io.load(config).lcm.url)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options of ``vfo spy``."""
+    parser.add_argument("--url", default=None, help="LCM URL (default: --config's [lcm] url, else the built-in one)")
+    parser.add_argument("--config", default=None, help="experiment TOML whose [lcm] url to spy on")
+    parser.add_argument("--java", default=None, help="Java runtime (default: $JAVA_HOME/bin/java, else java on PATH)")
+    parser.add_argument("--print-command", action="store_true",
+                        help="print the lcm-spy command line instead of starting it")
+
+
+def run_args(args: argparse.Namespace) -> int:
+    """Starts lcm-spy (or prints its command line); its exit status. Missing pieces: one line, 2."""
+    url = args.url if args.url is not None else _default_url(args.config)
+    try:
+        cmd = spy_command(url=url, java=args.java)
+    except SpyError as err:
+        print(f"vfo spy: error: {err}", file=sys.stderr)
+        return 2
+    if args.print_command:
+        print(" ".join(cmd))
+        return 0
+    try:
+        return subprocess.call(cmd)
+    except KeyboardInterrupt:
+        return 130
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="vfo spy", description=__doc__.split("\n\n")[0])
+    add_arguments(parser)
+    return run_args(parser.parse_args(argv))

@@ -1,0 +1,121 @@
+"""lcm-spy's Java types (issue 11): the jar built from lcm_types/*.lcm decodes what Python
+publishes, field for field; `vfo spy` puts it on lcm-spy's classpath and says what is missing."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+from lcm_netns import program
+from lcm_netns_ops import run_scenario
+
+DECODE_JAVA = r"""
+import lcm.lcm.LCM;
+import lcm.lcm.LCMDataInputStream;
+import lcm.lcm.LCMSubscriber;
+import vfo_lcm.vfo_status_t;
+import vfo_lcm.vision_pose_t;
+
+public class Decode implements LCMSubscriber {
+    vision_pose_t pose;
+    vfo_status_t status;
+
+    public synchronized void messageReceived(LCM lcm, String channel, LCMDataInputStream ins) {
+        try {
+            if (channel.equals("VISION_POSE") && pose == null) pose = new vision_pose_t(ins);
+            if (channel.equals("VFO_STATUS") && status == null) status = new vfo_status_t(ins);
+        } catch (java.io.IOException e) {
+            System.out.println("error " + e);
+            System.exit(1);
+        }
+        notifyAll();
+    }
+
+    public static void main(String[] args) throws Exception {
+        LCM lcm = new LCM(args[0]);
+        Decode d = new Decode();
+        lcm.subscribe("VISION_POSE", d);
+        lcm.subscribe("VFO_STATUS", d);
+        System.out.println("ready");
+        System.out.flush();
+        long end = System.currentTimeMillis() + 20000;
+        synchronized (d) {
+            while ((d.pose == null || d.status == null) && System.currentTimeMillis() < end) d.wait(200);
+        }
+        if (d.pose == null || d.status == null) System.exit(3);
+        vision_pose_t p = d.pose;
+        System.out.println("pose " + p.utime + " " + p.sequence + " " + p.theta + " " + p.x + " " + p.y + " "
+                           + p.valid + " " + p.quality);
+        System.out.println("status " + d.status.frame_sequence + " " + d.status.error_norm + " " + d.status.state);
+        System.exit(0);
+    }
+}
+"""
+
+
+def _vfo(*args: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([program("vfo"), *args], capture_output=True, text=True, timeout=60, env=env)
+
+
+def test_jar_holds_every_message_type() -> None:
+    from vfo_py import spy
+
+    names = set(zipfile.ZipFile(spy.types_jar()).namelist())
+    lcm_files = sorted(p.stem for p in (Path(__file__).resolve().parents[2] / "lcm_types").glob("*.lcm"))
+    assert len(lcm_files) >= 6
+    assert {f"vfo_lcm/{t}.class" for t in lcm_files} <= names, names
+
+
+def test_java_decodes_what_python_publishes(tmp_path: Path) -> None:
+    from vfo_py import spy
+
+    javac = shutil.which("javac")
+    assert javac is not None, "javac (default-jdk-headless) is needed to compile the decoder"
+    classpath = os.pathsep.join([str(spy.lcm_jar()), str(spy.types_jar())])
+    (tmp_path / "Decode.java").write_text(DECODE_JAVA, encoding="utf-8")
+    subprocess.run([javac, "-cp", classpath, "-d", str(tmp_path), str(tmp_path / "Decode.java")], check=True,
+                   capture_output=True, timeout=120)
+    (tmp_path / "classpath.txt").write_text(os.pathsep.join([classpath, str(tmp_path)]), encoding="utf-8")
+    (tmp_path / "java.txt").write_text(spy.java_executable(), encoding="utf-8")
+    r = run_scenario("spy_decode", tmp_path)
+    assert r["ready"].strip() == "ready" and r["java_rc"] == 0, r
+    lines = {ln.split()[0]: ln.split()[1:] for ln in r["java_out"].splitlines()}
+    utime, seq, theta, x, y, valid, quality = lines["pose"]
+    assert (int(utime), int(seq), int(valid)) == (1234567890123, 42, 1)
+    assert (float(theta), float(x), float(y), float(quality)) == (-0.625, 1.5, -2.25, 0.75)
+    frame_sequence, error_norm, state = lines["status"]
+    import vfo_lcm
+
+    assert (int(frame_sequence), float(error_norm), int(state)) == (7, 0.125, vfo_lcm.vfo_status_t.STATE_RUNNING)
+
+
+def test_spy_command_line_and_help(tmp_path: Path) -> None:
+    from vfo_py import spy
+
+    res = _vfo("spy", "--help")
+    assert res.returncode == 0 and "--url" in res.stdout and "lcm-spy" in res.stdout, res.stdout
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('[lcm]\nurl = "udpm://239.255.76.67:7669?ttl=0"\n', encoding="utf-8")
+    res = _vfo("spy", "--config", str(cfg), "--print-command")
+    assert res.returncode == 0, res.stderr
+    cmd = res.stdout.split()
+    assert cmd[-2:] == ["lcm.spy.Spy", "--lcm-url=udpm://239.255.76.67:7669?ttl=0"], cmd
+    assert cmd[cmd.index("-cp") + 1].split(os.pathsep) == [str(spy.lcm_jar()), str(spy.types_jar())]
+    res = _vfo("spy", "--url", "memq://", "--print-command")
+    assert res.stdout.split()[-1] == "--lcm-url=memq://", res.stdout
+
+
+def test_spy_without_java_says_so(tmp_path: Path) -> None:
+    # A PATH with python (for the vfo script) but no java, and no JAVA_HOME.
+    (tmp_path / "bin").mkdir()
+    os.symlink(sys.executable, tmp_path / "bin" / "python3")
+    env = {k: v for k, v in os.environ.items() if k != "JAVA_HOME"}
+    env["PATH"] = str(tmp_path / "bin")
+    res = subprocess.run([sys.executable, "-m", "vfo_py", "spy"], capture_output=True, text=True, timeout=60, env=env)
+    assert res.returncode == 2 and res.stdout == "", res
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and "java not found on PATH" in lines[0] and "default-jre" in lines[0], lines
