@@ -16,12 +16,12 @@ namespace vfo::cli {
 
 namespace {
 
-/// "unlimited" or the limit in KiB.
-std::string limit_text(int resource) {
+/// The soft limit of `resource`: "unlimited", or the value divided by `unit`.
+std::string limit_text(int resource, unsigned long long unit = 1) {
   rlimit rl{};
   if (getrlimit(resource, &rl) != 0) return "?";
   if (rl.rlim_cur == RLIM_INFINITY) return "unlimited";
-  return std::to_string(static_cast<unsigned long long>(rl.rlim_cur));
+  return std::to_string(static_cast<unsigned long long>(rl.rlim_cur) / unit);
 }
 
 /// The thread ids of this process (LCM's receive thread may already run): the scheduling policy
@@ -73,7 +73,7 @@ int apply_realtime(const RealtimeOptions& options, const char* program) {
     std::fprintf(stderr,
                  "[%s] real-time: mlockall(MCL_CURRENT|MCL_FUTURE) failed: %s (RLIMIT_MEMLOCK %s KiB, "
                  "needs CAP_IPC_LOCK or a larger limit); memory not locked\n",
-                 program, std::strerror(e), limit_text(RLIMIT_MEMLOCK).c_str());
+                 program, std::strerror(e), limit_text(RLIMIT_MEMLOCK, 1024).c_str());
     ++failed;
   }
   sched_param sp{};
