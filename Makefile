@@ -4,13 +4,16 @@ VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(VENV)/bin/pip
 APT_PACKAGES := build-essential cmake pkg-config libeigen3-dev libgtest-dev libgmock-dev \
-                libglib2.0-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev iproute2 python3-venv clang
+                libglib2.0-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev iproute2 python3-venv clang \
+                openjdk-17-jdk-headless
+# make screenshot only: a virtual X server and Mesa's software Vulkan (lavapipe) for the Rerun viewer.
+SCREENSHOT_PACKAGES := xvfb xauth mesa-vulkan-drivers
 CPP_BUILD := build/cpp
 SAN_BUILD := build/sanitize
 FUZZ_BUILD := build/fuzz
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps venv install cpp cpp-test py-test test demo bench clean sanitize fuzz fuzz-build fuzz-smoke soak
+.PHONY: all deps venv install cpp cpp-test py-test test demo bench clean sanitize fuzz fuzz-build fuzz-smoke soak screenshot
 
 all: install cpp
 
@@ -102,11 +105,21 @@ soak: install
 demo: install
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) -m vfo_py.demo
 
+# results/rerun_view.png: the Rerun viewer (headless X, software rendering) showing the recording
+# `vfo run configs/paper.toml --rerun` writes. Not part of `make test`.
+screenshot: install
+	$(MAKE) deps APT_PACKAGES="$(SCREENSHOT_PACKAGES)"
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH vfo run configs/paper.toml --no-plots --out results/screenshot_run \
+	  --rerun results/rerun_view.rrd
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH unshare $(if $(SUDO),-r) -n -p -f \
+	  tools/rerun_screenshot.sh results/rerun_view.rrd $(CURDIR)/results/rerun_view.png
+	@echo "written results/rerun_view.png"
+
 # Benchmarks (not tests: nothing fails on speed); writes bench/results.json and bench/RESULTS.md.
 bench: install
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake -S . -B $(CPP_BUILD) -G Ninja -DVFO_BUILD_TESTS=ON -DVFO_BUILD_BENCHMARKS=ON \
 	  -DPython_EXECUTABLE=$(CURDIR)/$(PY) -DCMAKE_BUILD_TYPE=Release
-	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build $(CPP_BUILD) -j2 --target vfo_bench vfo-station vfo-robot-sim vfo_lcm_peer
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build $(CPP_BUILD) -j2 --target vfo_bench vfo-station vfo-robot-sim vfo_lcm_peer vfo_lcm_echo
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) bench/run_all.py --cpp-bench $(CPP_BUILD)/bench/vfo_bench
 
 clean:
