@@ -276,6 +276,34 @@ def _lcm_markdown(lcm: dict[str, Any]) -> list[str]:
     return lines
 
 
+def _lcm_rtt_ratios(bin_dir: Path, peer: Path, echo: Path, quick: bool) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """Issue 13's LCM row: the station's round trip (robot side: vfo_lcm_peer) against a bare LCM
+    echo on the same URL and message sizes (bench/lcm/run_lcm.py --rtt-only); ratio rows and the
+    raw result."""
+    missing = [str(x) for x in (bin_dir / "vfo-station", peer, echo) if not x.is_file()]
+    if missing:
+        print(f"run_all: LCM round-trip ratio left out, not built: {', '.join(missing)}", file=sys.stderr)
+        return [], {"error": "not built: " + ", ".join(missing)}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "rtt.json"
+        cmd = [sys.executable, str(LCM_RUNNER), "--bin-dir", str(bin_dir), "--peer", str(peer), "--echo", str(echo),
+               "--rtt-only", "--json", str(path)] + (["--rtt-rounds", "1", "--rtt-duration", "2"] if quick else [])
+        print("$", " ".join(cmd), flush=True)
+        if subprocess.run(cmd).returncode != 0 or not path.exists():
+            return [], {"error": "run_lcm.py --rtt-only failed"}
+        res = json.loads(path.read_text(encoding="utf-8"))["rtt_compare"]
+    rows = []
+    for station, floor, label in (("station_realtime", "echo_fifo", "--realtime, beside the echo under SCHED_FIFO 50"),
+                                  ("station", "echo", "normal priority, beside the echo at normal priority")):
+        for q in ("p50", "p99"):
+            a, f = res[station][f"{q}_s"], res[floor][f"{q}_s"]
+            rows.append({"figure": f"LCM round trip frame → command (vfo_lcm_peer at {res['rate_hz']:g} Hz), {q}: "
+                                   f"vfo-station {label} (bare LCM echo, same URL and sizes)",
+                         "floor_ns": 1e9 * f, "before_ns": None, "after_ns": 1e9 * a, "ratio": a / f,
+                         "target": "≤ 1.2×" if q == "p50" else "—", "met": a / f <= 1.2 if q == "p50" else True})
+    return rows, res
+
+
 def _markdown(machine: dict[str, Any], cpp: dict[str, dict[str, float]], py: dict[str, dict[str, Any]], targets: list[dict[str, Any]], cmd: str,
               lcm: dict[str, Any] | None = None, ratio_lines: list[str] | None = None) -> str:
     lines = ["# vfo benchmark results", "", f"Written by `{cmd}` (bench/run_all.py). Medians; ratios from this one run. "
@@ -340,6 +368,8 @@ def main() -> int:
         peer = Path(args.lcm_peer) if args.lcm_peer else cpp_bench.parent / "vfo_lcm_peer"
         duration = args.lcm_duration if args.lcm_duration is not None else (5.0 if args.quick else 60.0)
         lcm = _lcm(bin_dir, peer, args.quick, duration, [p for p in args.lcm_priority.split(",") if p])
+        rtt_rows, lcm_rtt = _lcm_rtt_ratios(bin_dir, peer, peer.parent / "vfo_lcm_echo", args.quick)
+        ratios += rtt_rows
     machine["load_average_end"] = os.getloadavg()[0]
     targets = _targets(cpp, py, lcm)
     out = Path(args.out_dir)
@@ -353,6 +383,7 @@ def main() -> int:
         results["cpp_before"] = before
     if lcm:
         results["lcm"] = lcm
+        results["lcm_rtt"] = lcm_rtt
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
     (out / "RESULTS.md").write_text(_markdown(machine, cpp, py, targets, cmd, lcm, _ratios_markdown(ratios, args.before_bench)), encoding="utf-8")
     print(f"written {out / 'results.json'} and {out / 'RESULTS.md'}")

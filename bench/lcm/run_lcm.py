@@ -165,6 +165,8 @@ def _rtt_compare(bin_dir: Path, peer: Path, echo: Path, tmp: Path, rate: float, 
     """Section 4: the station's round trip beside a bare LCM echo's, alternating set-ups."""
     fifo = _prefix("fifo")
     samples: dict[str, list[int]] = {name: [] for name, _, _ in RTT_SETUPS}
+    round_p50: dict[str, list[float]] = {name: [] for name, _, _ in RTT_SETUPS}
+    inside_p50: dict[str, list[float]] = {name: [] for name, _, _ in RTT_SETUPS}  # receive -> published
     sent = {name: 0 for name, _, _ in RTT_SETUPS}
     notes: dict[str, str] = {}
     load0 = _loadavg()
@@ -174,8 +176,8 @@ def _rtt_compare(bin_dir: Path, peer: Path, echo: Path, tmp: Path, rate: float, 
             if responder == "echo":
                 cmd = (fifo if rt else []) + [str(echo), "--url", URL_RX]
             else:
-                cmd = [str(bin_dir / "vfo-station"), "--url", URL_RX, "-q"] + \
-                      (["--realtime", "--rt-priority", "50"] if rt else [])
+                cmd = [str(bin_dir / "vfo-station"), "--url", URL_RX, "-q", "--latency-report",
+                       str(tmp / f"rtt_{name}_{r}.json")] + (["--realtime", "--rt-priority", "50"] if rt else [])
             proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err.open("w"))
             time.sleep(0.5)
             dump = tmp / f"rtt_{name}_{r}.txt"
@@ -183,9 +185,16 @@ def _rtt_compare(bin_dir: Path, peer: Path, echo: Path, tmp: Path, rate: float, 
                             "--duration", f"{duration:g}", "--drain", "0.2", "--rtt-dump", str(dump)],
                            capture_output=True, text=True, timeout=duration + 60)
             _stop(proc)
+            if responder == "echo":
+                words = err.read_text().split()
+                if "median" in words:
+                    inside_p50[name].append(1e-6 * float(words[words.index("median") + 1]))
+            else:
+                inside_p50[name].append(_read_json(tmp / f"rtt_{name}_{r}.json").get("median_s", float("nan")))
             values = [int(v) for v in dump.read_text().split()] if dump.exists() else []
             sent[name] += len(values)
             samples[name] += [v for v in values if v >= 0]
+            round_p50[name].append(_quantile(sorted(v for v in values if v >= 0), 0.5))
             if rt and responder == "station" and r == 0:
                 notes[name] = " | ".join(ln for ln in err.read_text().splitlines() if "real-time" in ln)
     out: dict[str, Any] = {"what": "vfo_lcm_peer frame published -> its command received (monotonic)",
@@ -193,7 +202,9 @@ def _rtt_compare(bin_dir: Path, peer: Path, echo: Path, tmp: Path, rate: float, 
     for name, _, _ in RTT_SETUPS:
         v = sorted(samples[name])
         out[name] = {"frames": sent[name], "answered": len(v), "p50_s": _quantile(v, 0.5),
-                     "p99_s": _quantile(v, 0.99), "max_s": _quantile(v, 1.0)}
+                     "p99_s": _quantile(v, 0.99), "max_s": _quantile(v, 1.0), "round_p50_s": round_p50[name],
+                     "responder_receive_to_published_p50_s": sorted(inside_p50[name])[len(inside_p50[name]) // 2]
+                     if inside_p50[name] else float("nan")}
     for station, floor in (("station", "echo"), ("station_realtime", "echo_fifo")):
         out[f"{station}_over_{floor}_p50"] = out[station]["p50_s"] / out[floor]["p50_s"]
         out[f"{station}_over_{floor}_p99"] = out[station]["p99_s"] / out[floor]["p99_s"]
@@ -203,7 +214,9 @@ def _rtt_compare(bin_dir: Path, peer: Path, echo: Path, tmp: Path, rate: float, 
     for name, _, _ in RTT_SETUPS:
         o = out[name]
         print(f"  rtt {name:17s}: p50 {1e6 * o['p50_s']:7.1f} µs  p99 {1e6 * o['p99_s']:7.1f} µs  "
-              f"({o['answered']}/{o['frames']} answered)", flush=True)
+              f"({o['answered']}/{o['frames']} answered; p50 per round "
+              f"{' '.join(f'{1e6 * x:.0f}' for x in o['round_p50_s'])} µs; responder's callback entry -> "
+              f"published {1e6 * o['responder_receive_to_published_p50_s']:.1f} µs)", flush=True)
     print(f"  station / echo p50 {out['station_over_echo_p50']:.2f}x, realtime pair "
           f"{out['station_realtime_over_echo_fifo_p50']:.2f}x", flush=True)
     return out
@@ -273,8 +286,8 @@ def main() -> int:
     p.add_argument("--echo", help="bench/lcm/vfo_lcm_echo: also measure the round trip beside a bare LCM echo")
     p.add_argument("--rtt-only", action="store_true", help="only the round-trip comparison (needs --echo)")
     p.add_argument("--rtt-rate", type=float, default=200.0, help="round-trip comparison: frame rate [Hz]")
-    p.add_argument("--rtt-duration", type=float, default=5.0, help="round-trip comparison: each run [s]")
-    p.add_argument("--rtt-rounds", type=int, default=3, help="round-trip comparison: rounds of the four set-ups")
+    p.add_argument("--rtt-duration", type=float, default=4.0, help="round-trip comparison: each run [s]")
+    p.add_argument("--rtt-rounds", type=int, default=5, help="round-trip comparison: rounds of the four set-ups")
     p.add_argument("--json", help="write the results here")
     p.add_argument("--inside", action="store_true", help=argparse.SUPPRESS)
     args = p.parse_args()

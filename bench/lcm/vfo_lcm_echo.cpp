@@ -7,9 +7,11 @@
 
 #include <lcm/lcm.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,12 @@
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
+
+double mono_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 void on_signal(int) { g_stop = 1; }
 
 struct Echo {
@@ -27,10 +35,12 @@ struct Echo {
   std::vector<std::uint8_t> buffer = std::vector<std::uint8_t>(4096);
   vfo_lcm::mtv3_wheel_cmd_t cmd{};
   std::int64_t answered = 0, bad = 0;
+  std::vector<double> spans;  // callback entry -> command published [s], as vfo-station's latency
 };
 
 void on_vision(const lcm_recv_buf_t* rbuf, const char*, void* user) {
   auto* e = static_cast<Echo*>(user);
+  const double received = mono_s();
   vfo_lcm::vision_pose_t frame{};
   const int size = static_cast<int>(rbuf->data_size);
   if (frame.decode(rbuf->data, 0, size) != size) {
@@ -43,6 +53,7 @@ void on_vision(const lcm_recv_buf_t* rbuf, const char*, void* user) {
   e->cmd.source = vfo_lcm::mtv3_wheel_cmd_t::SOURCE_TRACKING;
   const int n = e->cmd.encode(e->buffer.data(), 0, static_cast<int>(e->buffer.size()));
   if (n > 0) lcm_publish(e->lcm, e->command_channel.c_str(), e->buffer.data(), static_cast<unsigned>(n));
+  if (e->spans.size() < e->spans.capacity()) e->spans.push_back(mono_s() - received);
 }
 
 }  // namespace
@@ -61,6 +72,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  echo.spans.reserve(1 << 20);
   echo.lcm = lcm_create(url.c_str());
   if (echo.lcm == nullptr) {
     std::fprintf(stderr, "vfo_lcm_echo: cannot open %s\n", url.c_str());
@@ -75,7 +87,9 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
   while (g_stop == 0) lcm_handle_timeout(echo.lcm, 100);
   lcm_destroy(echo.lcm);
-  std::fprintf(stderr, "vfo_lcm_echo: answered %lld frames, %lld undecodable\n",
-               static_cast<long long>(echo.answered), static_cast<long long>(echo.bad));
+  std::sort(echo.spans.begin(), echo.spans.end());
+  const double median = echo.spans.empty() ? 0.0 : echo.spans[echo.spans.size() / 2];
+  std::fprintf(stderr, "vfo_lcm_echo: answered %lld frames, %lld undecodable; receive -> published median %.1f us\n",
+               static_cast<long long>(echo.answered), static_cast<long long>(echo.bad), 1e6 * median);
   return 0;
 }
