@@ -22,7 +22,8 @@ same set-up as tests/python/lcm_netns.py).
    real-time (the echo under chrt -f 50, the station with --realtime --rt-priority 50, the peer
    under chrt -f 50 in this pair). The four set-ups alternate for ``--rtt-rounds`` rounds of
    ``--rtt-duration`` s each, so a change of the machine's load hits all of them alike; p50/p99
-   of the pooled round trips and the ratios station / echo. ``--rtt-only`` runs just this.
+   of the pooled round trips and the ratios station / echo. ``--rtt-only`` runs just this;
+   ``--rtt-pin`` pins the real-time pair (responder on CPU 1, peer on CPU 0).
 
     python bench/lcm/run_lcm.py --bin-dir build/cpp/apps --peer build/bench/vfo_lcm_peer \
         [--echo build/bench/vfo_lcm_echo [--rtt-only]] [--duration 60] [--priority normal|fifo] [--json out.json]
@@ -161,9 +162,12 @@ RTT_SETUPS = (("echo", "echo", False), ("station", "station", False),
 
 
 def _rtt_compare(bin_dir: Path, peer: Path, echo: Path, tmp: Path, rate: float, duration: float,
-                 rounds: int) -> dict[str, Any]:
-    """Section 4: the station's round trip beside a bare LCM echo's, alternating set-ups."""
+                 rounds: int, pin: bool = False) -> dict[str, Any]:
+    """Section 4: the station's round trip beside a bare LCM echo's, alternating set-ups. `pin`:
+    in the real-time pair the responder runs on CPU 1 and the peer on CPU 0."""
     fifo = _prefix("fifo")
+    taskset = shutil.which("taskset") or "taskset"
+    on_cpu = (lambda cpu: [taskset, "-c", str(cpu)]) if pin else (lambda cpu: [])
     samples: dict[str, list[int]] = {name: [] for name, _, _ in RTT_SETUPS}
     round_p50: dict[str, list[float]] = {name: [] for name, _, _ in RTT_SETUPS}
     inside_p50: dict[str, list[float]] = {name: [] for name, _, _ in RTT_SETUPS}  # receive -> published
@@ -174,14 +178,15 @@ def _rtt_compare(bin_dir: Path, peer: Path, echo: Path, tmp: Path, rate: float, 
         for name, responder, rt in RTT_SETUPS:
             err = tmp / f"rtt_{name}_{r}.err"
             if responder == "echo":
-                cmd = (fifo if rt else []) + [str(echo), "--url", URL_RX]
+                cmd = (on_cpu(1) + fifo if rt else []) + [str(echo), "--url", URL_RX]
             else:
                 cmd = [str(bin_dir / "vfo-station"), "--url", URL_RX, "-q", "--latency-report",
-                       str(tmp / f"rtt_{name}_{r}.json")] + (["--realtime", "--rt-priority", "50"] if rt else [])
+                       str(tmp / f"rtt_{name}_{r}.json")] + (["--realtime", "--rt-priority", "50"] if rt else []) + \
+                      (["--cpu", "1"] if rt and pin else [])
             proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err.open("w"))
             time.sleep(0.5)
             dump = tmp / f"rtt_{name}_{r}.txt"
-            subprocess.run((fifo if rt else []) + [str(peer), "--url", URL_RX, "--rate", f"{rate:g}",
+            subprocess.run((on_cpu(0) + fifo if rt else []) + [str(peer), "--url", URL_RX, "--rate", f"{rate:g}",
                             "--duration", f"{duration:g}", "--drain", "0.2", "--rtt-dump", str(dump)],
                            capture_output=True, text=True, timeout=duration + 60)
             _stop(proc)
@@ -198,7 +203,7 @@ def _rtt_compare(bin_dir: Path, peer: Path, echo: Path, tmp: Path, rate: float, 
             if rt and responder == "station" and r == 0:
                 notes[name] = " | ".join(ln for ln in err.read_text().splitlines() if "real-time" in ln)
     out: dict[str, Any] = {"what": "vfo_lcm_peer frame published -> its command received (monotonic)",
-                           "rate_hz": rate, "round_s": duration, "rounds": rounds, "load_average_start": load0}
+                           "rate_hz": rate, "round_s": duration, "rounds": rounds, "pinned": pin, "load_average_start": load0}
     for name, _, _ in RTT_SETUPS:
         v = sorted(samples[name])
         out[name] = {"frames": sent[name], "answered": len(v), "p50_s": _quantile(v, 0.5),
@@ -231,7 +236,7 @@ def inside(args: argparse.Namespace) -> dict[str, Any]:
         with tempfile.TemporaryDirectory() as td:
             return {"url": URL_RX, "cpus": os.cpu_count(),
                     "rtt_compare": _rtt_compare(bin_dir, peer, Path(args.echo), Path(td), args.rtt_rate,
-                                                args.rtt_duration, args.rtt_rounds)}
+                                                args.rtt_duration, args.rtt_rounds, args.rtt_pin)}
     rates = [float(r) for r in args.rates.split(",")]
     out: dict[str, Any] = {"priority": args.priority, "url": URL_RX, "cpus": os.cpu_count(), "load_average_start": _loadavg(),
                            "duration_s": args.duration, "sweep_duration_s": args.sweep_duration}
@@ -265,7 +270,7 @@ def inside(args: argparse.Namespace) -> dict[str, Any]:
         out["sustained_rate_hz"] = max(held) if held else 0.0
         if args.echo:
             out["rtt_compare"] = _rtt_compare(bin_dir, peer, Path(args.echo), tmp, args.rtt_rate, args.rtt_duration,
-                                              args.rtt_rounds)
+                                              args.rtt_rounds, args.rtt_pin)
     out["load_average_end"] = _loadavg()
     return out
 
@@ -288,6 +293,8 @@ def main() -> int:
     p.add_argument("--rtt-rate", type=float, default=200.0, help="round-trip comparison: frame rate [Hz]")
     p.add_argument("--rtt-duration", type=float, default=4.0, help="round-trip comparison: each run [s]")
     p.add_argument("--rtt-rounds", type=int, default=5, help="round-trip comparison: rounds of the four set-ups")
+    p.add_argument("--rtt-pin", action="store_true",
+                   help="round-trip comparison, real-time pair: responder on CPU 1, peer on CPU 0 (--cpu / taskset)")
     p.add_argument("--json", help="write the results here")
     p.add_argument("--inside", action="store_true", help=argparse.SUPPRESS)
     args = p.parse_args()
