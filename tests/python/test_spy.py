@@ -119,3 +119,18 @@ def test_spy_without_java_says_so(tmp_path: Path) -> None:
     assert res.returncode == 2 and res.stdout == "", res
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and "java not found on PATH" in lines[0] and "default-jre" in lines[0], lines
+
+
+def test_spy_without_the_jar_says_so(tmp_path: Path, monkeypatch, capsys) -> None:
+    # A package built without a JDK has no vfo_py/java/vfo_types.jar.
+    import argparse
+
+    from vfo_py import spy
+
+    monkeypatch.setattr(spy, "__file__", str(tmp_path / "spy.py"))
+    args = argparse.Namespace(url="memq://", config=None, java=None, print_command=True)
+    assert spy.run_args(args) == 2
+    captured = capsys.readouterr()
+    lines = captured.err.strip().splitlines()
+    assert captured.out == "" and len(lines) == 1, captured
+    assert "Java message types are not installed" in lines[0] and "JDK" in lines[0], lines
