@@ -20,6 +20,7 @@
 #include <CLI/CLI.hpp>
 
 #include "lcm_cli.hpp"
+#include "realtime.hpp"
 #include "vfo/config/experiment_config.hpp"
 #include "vfo/lcm/auth.hpp"
 #include "vfo/lcm/channels.hpp"
@@ -118,6 +119,8 @@ int main(int argc, char** argv) {
                  "no station status for this long, once one arrived, stops the wheels [ms]")->capture_default_str();
   app.add_option("--blackout", blackouts, "START:DURATION [s]: the camera publishes nothing then (repeatable)");
   app.add_option("--start-utime", start_utime, "utime of the first exposure [us] (default: wall clock)");
+  vfo::cli::RealtimeOptions realtime;
+  vfo::cli::add_realtime_options(app, realtime);
   if (const int rc = vfo::cli::parse_command_line(app, argc, argv, "vfo-robot-sim"); rc >= 0) return rc;
 
   lcm_t* lcm = nullptr;
@@ -166,6 +169,7 @@ int main(int argc, char** argv) {
         throw std::runtime_error("LCM: cannot subscribe to '" + *channel + "'");
       }
     }
+    vfo::cli::apply_realtime(realtime, "vfo-robot-sim");
 
     struct sigaction sa {};
     sa.sa_handler = on_signal;
