@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,9 @@ void publish(lcm_t* lcm, const std::string& channel, const Msg& msg, vfo::LcmSig
 }  // namespace
 
 int main(int argc, char** argv) {
+  const CLI::Validator kNonNegative(
+      [](const std::string& text) { return text.rfind('-', 0) == 0 ? "must be >= 0, got " + text : std::string(); },
+      "INT >= 0");
   CLI::App app{"vfo-robot-sim: simulated MTv3 robot and 64 Hz vision system on LCM"};
   app.set_version_flag("--version", "vfo-robot-sim " VFO_VERSION);
   vfo::cli::LcmCliOptions lcm_options;
@@ -103,7 +107,8 @@ int main(int argc, char** argv) {
   std::int64_t seed = -1, start_utime = -1;
   vfo::RobotSimParams params;
   app.add_option("--ground", ground, "ground preset A, B, C or adhesive (overrides [ground])");
-  app.add_option("--seed", seed, "vision noise seed (default [experiment] seed)");
+  app.add_option("--seed", seed, "vision noise seed, >= 0 (default [experiment] seed)")
+      ->check(kNonNegative);
   app.add_option("--initial-offset", offset, "initial pose minus reference start: dtheta dx dy [rad m m]")
       ->expected(3);
   app.add_option("--duration", params.duration, "simulated time to run [s]; 0 = until SIGINT/SIGTERM");
@@ -118,7 +123,8 @@ int main(int argc, char** argv) {
   app.add_option("--heartbeat-timeout-ms", heartbeat_timeout_ms,
                  "no station status for this long, once one arrived, stops the wheels [ms]")->capture_default_str();
   app.add_option("--blackout", blackouts, "START:DURATION [s]: the camera publishes nothing then (repeatable)");
-  app.add_option("--start-utime", start_utime, "utime of the first exposure [us] (default: wall clock)");
+  app.add_option("--start-utime", start_utime, "utime of the first exposure [us], >= 0 (default: wall clock)")
+      ->check(kNonNegative);
   vfo::cli::RealtimeOptions realtime;
   vfo::cli::add_realtime_options(app, realtime);
   if (const int rc = vfo::cli::parse_command_line(app, argc, argv, "vfo-robot-sim"); rc >= 0) return rc;
@@ -135,8 +141,9 @@ int main(int argc, char** argv) {
     ex.sensor.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : config.seed;
     if (offset.size() == 3) ex.schedule.initial_offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
     if (!(speed >= 0.0 && speed <= 1000.0) || (!params.lockstep && speed < 1e-3)) {
-      throw std::invalid_argument("--speed must be in [0.001, 1000] (0 too with --lockstep), got " +
-                                  std::to_string(speed));
+      std::ostringstream what;
+      what << "--speed must be in [0.001, 1000] (0 too with --lockstep), got " << speed;
+      throw std::invalid_argument(what.str());
     }
     vfo::validate_channels({{"command_channel", lc.command_channel}, {"status_channel", lc.status_channel}},
                            {{"vision_channel", lc.vision_channel},

@@ -66,6 +66,10 @@ def test_station_refuses_bad_channel_and_guard_in_the_toml(tmp_path: Path) -> No
         (["--command-channel", ".*"], None, ["matches vision_channel"]),
         (["--command-channel", "["], None, ["command_channel", "not a valid LCM channel pattern"]),
         (["--speed", "1e-300"], None, ["--speed"]),
+        (["--speed", "1e300"], None, ["--speed", "got 1e+300"]),
+        # A negative seed or start utime used to mean "the default" without a word.
+        (["--seed", "-5"], None, ["--seed", "-5"]),
+        (["--start-utime", "-5"], None, ["--start-utime", "-5"]),
         (["--duration", "1e300"], None, ["RobotSimParams.duration"]),
         (["--latency-report", "no-such-dir/rt.json"], None, ["latency_report", "cannot write"]),
     ],
