@@ -204,7 +204,7 @@ def _differences_section(grounds: Mapping[str, Mapping[str, Any]], settle: float
         "shows, and the OFF/ON ratios are those of this model; the paper's figures (‖e*‖: Figs. 4, 9, "
         "14) show the same direction, ON below OFF, on its real grounds.",
         "",
-        "| ground | max \|e_θ\| here, t ≥ 0 [rad] | paper [rad] | RMS ‖e*‖ OFF/ON here | "
+        "| ground | max \\|e_θ\\| here, t ≥ 0 [rad] | paper [rad] | RMS ‖e*‖ OFF/ON here | "
         "lateral skid here: mean / peak [m/s] | paper [m/s] |",
         "|---|---:|---|---:|---:|---|",
     ]
