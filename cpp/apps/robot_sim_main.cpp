@@ -45,7 +45,8 @@ struct Receiver {
     if (!verifier) return true;
     const std::uint8_t* payload = nullptr;
     int payload_size = 0;
-    const vfo::AuthResult r = verifier->verify(channel, data, size, payload, payload_size);
+    const vfo::AuthResult r = verifier->verify(channel, data, size, static_cast<std::uint64_t>(vfo::realtime_utime()), payload,
+                                                 payload_size);
     robot->set_auth_counters(verifier->counters());
     if (r != vfo::AuthResult::kOk) return false;
     data = payload;

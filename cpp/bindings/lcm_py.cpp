@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "vfo/lcm/auth.hpp"
 #include "vfo/lcm/station_config.hpp"
 #include "vfo/lcm/station_core.hpp"
 
@@ -27,6 +28,8 @@ py::bytes encode(const Msg& msg) {
 }  // namespace
 
 void bind_lcm(py::module_& m) {
+  // The authenticated-LCM freshness window (vfo/lcm/auth.hpp), for vfo_py.lcm_auth.
+  m.attr("AUTH_MAX_AGE_US") = kAuthMaxAgeUs;
   py::class_<StationCore>(m, "StationCore",
                           "vfo-station's logic without transport: bytes of vfo_lcm messages in, "
                           "wheel command and status out.")

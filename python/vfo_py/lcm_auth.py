@@ -23,8 +23,10 @@ import struct
 import time
 from pathlib import Path
 
+from vfo_py import _core
+
 __all__ = ["MAGIC", "HEADER_SIZE", "TAG_SIZE", "OVERHEAD", "REJECTIONS", "Key", "Signer", "Verifier", "load_key",
-           "key_from", "is_sealed"]
+           "key_from", "is_sealed", "MAX_AGE_US"]
 
 MAGIC: bytes = b"VFOAUTH\x01"
 HEADER_SIZE: int = 32
@@ -32,6 +34,9 @@ TAG_SIZE: int = 32
 OVERHEAD: int = HEADER_SIZE + TAG_SIZE
 MIN_KEY_SIZE: int = 32
 MAX_KEY_SIZE: int = 4096
+#: Freshness window [us] of a live receiver (``vfo::kAuthMaxAgeUs``): a message whose counter (the
+#: sender's wall clock) is further than this from the receiver's clock is refused as replayed.
+MAX_AGE_US: int = int(_core.AUTH_MAX_AGE_US)
 #: Verifier results other than "ok", as the station's status names them (``auth_<name>``).
 REJECTIONS: tuple[str, ...] = ("unauthenticated", "truncated", "wrong_key", "bad_tag", "replayed")
 
@@ -104,8 +109,11 @@ class Verifier:
     update it; the C++ table forgets the least recently seen of more than 64 senders, this one
     none). ``counts`` holds how many of each result it has seen."""
 
-    def __init__(self, key: Key):
+    def __init__(self, key: Key, *, live: bool = True):
+        """`live`: messages are checked as they arrive, against this host's wall clock (the
+        freshness window :data:`MAX_AGE_US`); False for a log read later (``vfo replay``)."""
         self.key = key
+        self.live = live
         self._last: dict[tuple[str, int], int] = {}
         self.counts: dict[str, int] = {"ok": 0, **{name: 0 for name in REJECTIONS}}
 
@@ -125,6 +133,8 @@ class Verifier:
         if not hmac.compare_digest(self.key.tag(channel, data[:-TAG_SIZE]), data[-TAG_SIZE:]):
             return "bad_tag"
         sender, counter = struct.unpack(">QQ", data[16:32])
+        if self.live and abs(counter - time.time_ns() // 1000) > MAX_AGE_US:
+            return "replayed"
         last = self._last.get((channel, sender))
         if last is not None and counter <= last:
             return "replayed"

@@ -211,7 +211,7 @@ def _authenticate(events: list[tuple[str, bytes]], ch: dict[str, str], key_file:
     if not key_file:
         raise ValueError(f"{path}: the log is authenticated ({sealed} sealed vfo messages) and no key was given: "
                          "pass --key-file (or a --config whose [lcm] key_file is set)")
-    verifier = lcm_auth.Verifier(lcm_auth.load_key(key_file))
+    verifier = lcm_auth.Verifier(lcm_auth.load_key(key_file), live=False)  # recorded: no freshness check
     kept = []
     for channel, data in events:
         if channel in vfo_channels:

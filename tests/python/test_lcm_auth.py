@@ -57,6 +57,21 @@ def test_envelope_layout_is_the_documented_one() -> None:
     assert all(b > a for a, b in zip(counters, counters[1:]))
 
 
+def test_a_live_verifier_refuses_a_recording_outside_the_freshness_window(monkeypatch) -> None:
+    # A recorded session played to a receiver that never saw its sender: refused by the window
+    # (the C++ constant, vfo::kAuthMaxAgeUs), but accepted by a replay of the log (live=False).
+    key = lcm_auth.Key(KEY)
+    msg = _wheel_command(1.0, 2.0)
+    sealed = lcm_auth.Signer(key).seal("CH", msg)
+    sent_us = struct.unpack(">Q", sealed[24:32])[0]
+    assert lcm_auth.MAX_AGE_US == 30_000_000
+    for offset_us, expected in ((lcm_auth.MAX_AGE_US + 1, "replayed"), (-lcm_auth.MAX_AGE_US - 1, "replayed"),
+                                (lcm_auth.MAX_AGE_US, "ok"), (-lcm_auth.MAX_AGE_US, "ok")):
+        monkeypatch.setattr(lcm_auth.time, "time_ns", lambda o=offset_us: (sent_us + o) * 1000)
+        assert lcm_auth.Verifier(key).verify("CH", sealed)[0] == expected, offset_us
+        assert lcm_auth.Verifier(key, live=False).verify("CH", sealed) == ("ok", msg)
+
+
 def test_each_rejection_kind_is_counted() -> None:
     key = lcm_auth.Key(KEY)
     signer, stranger = lcm_auth.Signer(key), lcm_auth.Signer(lcm_auth.Key(b"x" * 32))
@@ -141,7 +156,7 @@ def _verified(out: Path, tag: str, key: lcm_auth.Key | None) -> tuple[list[tuple
     events = [(ch, bytes.fromhex(d)) for ch, d in json.loads((out / f"{tag}_events.json").read_text())]
     if key is None:
         return events, {}
-    v = lcm_auth.Verifier(key)
+    v = lcm_auth.Verifier(key, live=False)
     kept = [(ch, data) for ch, data in ((ch, v.verify(ch, d)[1]) for ch, d in events) if data is not None]
     return kept, v.counts
 
@@ -244,7 +259,7 @@ def test_authenticated_table1_schedule_over_lcm_gives_the_commands_of_vfo_run(tm
     res = auth_netns.run_scenario("schedule_auth", tmp_path)
     assert res["sim_rc"] == 0 and res["station_rc"] == 0 and res["schedule_rc"] == 0, res["schedule_out"]
     assert "frames with a state other than the schedule's 0" in res["schedule_out"]
-    v = lcm_auth.Verifier(lcm_auth.load_key(key))
+    v = lcm_auth.Verifier(lcm_auth.load_key(key), live=False)
     events = [(ch, v.verify(ch, bytes.fromhex(d))[1]) for ch, d in res["events"]]
     assert all(data is not None for _, data in events), v.counts  # everything on the bus was sealed
     trace = experiment.run(config=tmp_path / "config.toml")

@@ -145,8 +145,8 @@ AuthResult LcmVerifier::count(AuthResult result) noexcept {
   return result;
 }
 
-AuthResult LcmVerifier::verify(const char* channel, const void* data, int size, const std::uint8_t*& payload,
-                               int& payload_size) noexcept {
+AuthResult LcmVerifier::verify(const char* channel, const void* data, int size, std::uint64_t now_us,
+                               const std::uint8_t*& payload, int& payload_size) noexcept {
   ++calls_;
   const auto* bytes = static_cast<const std::uint8_t*>(data);
   if (bytes == nullptr || size <= 0) return count(AuthResult::kUnauthenticated);
@@ -163,6 +163,10 @@ AuthResult LcmVerifier::verify(const char* channel, const void* data, int size, 
   const std::uint64_t channel_hash = fnv1a(channel);
   const std::uint64_t sender_id = get_u64(bytes + 16);
   const std::uint64_t counter = get_u64(bytes + 24);
+  if (now_us != 0) {  // differences only, so no overflow for any counter
+    const std::uint64_t distance = counter > now_us ? counter - now_us : now_us - counter;
+    if (distance > kAuthMaxAgeUs) return count(AuthResult::kReplayed);
+  }
   Sender* slot = nullptr;
   Sender* oldest = &senders_[0];
   for (Sender& s : senders_) {

@@ -76,7 +76,8 @@ bool StationDriver::accept(const char* channel, const void*& data, int& size) no
   if (!verifier_) return true;
   const std::uint8_t* payload = nullptr;
   int payload_size = 0;
-  const AuthResult r = verifier_->verify(channel, data, size, payload, payload_size);
+  const AuthResult r = verifier_->verify(channel, data, size, static_cast<std::uint64_t>(realtime_utime()), payload,
+                                           payload_size);
   core_.set_auth_counters(verifier_->counters());
   if (r != AuthResult::kOk) return false;
   data = payload;

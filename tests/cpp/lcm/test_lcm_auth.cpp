@@ -63,10 +63,13 @@ std::vector<std::uint8_t> sealed(LcmSigner& signer, const vfo_lcm::mtv3_wheel_cm
   return b;
 }
 
-AuthResult check(LcmVerifier& v, const std::vector<std::uint8_t>& b, const char* channel = kChannel) {
+std::uint64_t now_us() { return static_cast<std::uint64_t>(vfo::realtime_utime()); }
+
+AuthResult check(LcmVerifier& v, const std::vector<std::uint8_t>& b, const char* channel = kChannel,
+                 std::uint64_t now = now_us()) {
   const std::uint8_t* payload = nullptr;
   int size = 0;
-  return v.verify(channel, b.data(), static_cast<int>(b.size()), payload, size);
+  return v.verify(channel, b.data(), static_cast<int>(b.size()), now, payload, size);
 }
 
 std::uint64_t counter_of(const std::vector<std::uint8_t>& b) {
@@ -113,7 +116,7 @@ TEST(LcmAuth, VerifiedMessageIsTheOriginalBytes) {
   const auto b = sealed(signer, c);
   const std::uint8_t* payload = nullptr;
   int size = 0;
-  ASSERT_EQ(verifier.verify(kChannel, b.data(), static_cast<int>(b.size()), payload, size), AuthResult::kOk);
+  ASSERT_EQ(verifier.verify(kChannel, b.data(), static_cast<int>(b.size()), now_us(), payload, size), AuthResult::kOk);
   const auto p = plain(c);
   ASSERT_EQ(size, static_cast<int>(p.size()));
   EXPECT_EQ(0, std::memcmp(payload, p.data(), p.size()));
@@ -160,8 +163,32 @@ TEST(LcmAuth, EachRejectionKindIsCounted) {
   // Empty and null input: unauthenticated, never a crash.
   const std::uint8_t* payload = nullptr;
   int size = 0;
-  EXPECT_EQ(v.verify(kChannel, nullptr, 0, payload, size), AuthResult::kUnauthenticated);
-  EXPECT_EQ(v.verify(kChannel, once.data(), -1, payload, size), AuthResult::kUnauthenticated);
+  EXPECT_EQ(v.verify(kChannel, nullptr, 0, now_us(), payload, size), AuthResult::kUnauthenticated);
+  EXPECT_EQ(v.verify(kChannel, once.data(), -1, now_us(), payload, size), AuthResult::kUnauthenticated);
+}
+
+TEST(LcmAuth, ALiveReceiverRefusesMessagesOutsideTheFreshnessWindow) {
+  // A recording of an earlier session, played to a receiver that never saw its sender, must be
+  // refused: the counter is the sender's wall clock, so its distance to the receiver's is checked.
+  const LcmAuthKey key = make_key();
+  LcmSigner signer(key);
+  const auto b = sealed(signer, wheel_command(1.0, 2.0));
+  const std::uint64_t sent = counter_of(b);
+  const std::uint64_t window = vfo::kAuthMaxAgeUs;
+  for (const auto& [now, expected] : std::vector<std::pair<std::uint64_t, AuthResult>>{
+           {sent + window + 1, AuthResult::kReplayed},  // 30 s + 1 us later: a replayed recording
+           {sent - window - 1, AuthResult::kReplayed},  // from the future (a clock far ahead)
+           {sent + window, AuthResult::kOk},            // the window's ends are inside
+           {sent - window, AuthResult::kOk},
+           {0, AuthResult::kOk}}) {                     // 0: a log replayed offline, no check
+    LcmVerifier fresh(key);
+    EXPECT_EQ(check(fresh, b, kChannel, now), expected) << "now - sent = " << (now - sent);
+    EXPECT_EQ(fresh.counters().replayed, expected == AuthResult::kReplayed ? 1 : 0);
+  }
+  // A stale message does not move the replay table: the sender's next fresh one passes.
+  LcmVerifier v(key);
+  EXPECT_EQ(check(v, b, kChannel, sent + 2 * window), AuthResult::kReplayed);
+  EXPECT_EQ(check(v, sealed(signer, wheel_command(1.0, 2.0))), AuthResult::kOk);
 }
 
 TEST(LcmAuth, ReplayCheckIsPerChannelAndSenderAndOnlyValidTagsMoveIt) {
@@ -291,7 +318,7 @@ TEST(LcmAuth, SealAndVerifyDoNotAllocate) {
       const int n = encode_message(c, &signer, kChannel, b.data(), static_cast<int>(b.size()));
       const std::uint8_t* payload = nullptr;
       int size = 0;
-      if (verifier.verify(kChannel, b.data(), n, payload, size) != AuthResult::kOk) break;
+      if (verifier.verify(kChannel, b.data(), n, now_us(), payload, size) != AuthResult::kOk) break;
     }
     allocations = counter.count();
   }

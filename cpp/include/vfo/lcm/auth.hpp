@@ -36,6 +36,11 @@ inline constexpr int kAuthTagSize = 32;     ///< HMAC-SHA256 [bytes]
 inline constexpr int kAuthOverhead = kAuthHeaderSize + kAuthTagSize;  ///< [bytes]
 inline constexpr std::size_t kMinAuthKeySize = 32;    ///< [bytes]
 inline constexpr std::size_t kMaxAuthKeySize = 4096;  ///< [bytes]
+/// Freshness window: a live receiver rejects (as replayed) a message whose counter, a sender's wall
+/// clock in µs, is further than this from its own wall clock, so that a recording of an earlier
+/// session is refused by a receiver that has never seen its sender. Hosts' clocks must agree to
+/// well within it (NTP). python/vfo_py/lcm_auth.py reads it from the bindings.
+inline constexpr std::uint64_t kAuthMaxAgeUs = 30'000'000;  ///< [us]
 /// The envelope's first 8 bytes: "VFOAUTH" and the version. No vfo type fingerprint starts so.
 inline constexpr std::array<std::uint8_t, 8> kAuthMagic{'V', 'F', 'O', 'A', 'U', 'T', 'H', 1};
 
@@ -46,7 +51,8 @@ enum class AuthResult : std::int8_t {
   kTruncated,        ///< an envelope cut short (shorter than its header and tag)
   kWrongKey,         ///< the key id is not ours
   kBadTag,           ///< our key id, but the tag does not match (altered or forged)
-  kReplayed,         ///< a valid tag, but the counter did not increase for its channel and sender
+  kReplayed,         ///< a valid tag, but the counter did not increase for its channel and sender,
+                     ///< or it is further than kAuthMaxAgeUs from the receiver's clock
 };
 
 /// What a verifier has seen.
@@ -119,11 +125,13 @@ class LcmVerifier {
 
   explicit LcmVerifier(const LcmAuthKey& key);
 
-  /// Checks `size` bytes at `data` received on `channel`. On kOk, `payload` and `payload_size`
-  /// give the LCM message inside; otherwise they are left alone. Every call is counted.
-  /// The replay table is updated only by messages whose tag is valid. Never allocates.
-  AuthResult verify(const char* channel, const void* data, int size, const std::uint8_t*& payload,
-                    int& payload_size) noexcept;
+  /// Checks `size` bytes at `data` received on `channel` at the receiver's wall-clock time
+  /// `now_us` (realtime_utime(); 0: no freshness check, for a log replayed later). On kOk,
+  /// `payload` and `payload_size` give the LCM message inside; otherwise they are left alone.
+  /// Every call is counted. The replay table is updated only by messages whose tag is valid and
+  /// that are fresh. Never allocates.
+  AuthResult verify(const char* channel, const void* data, int size, std::uint64_t now_us,
+                    const std::uint8_t*& payload, int& payload_size) noexcept;
 
   const AuthCounters& counters() const noexcept { return counters_; }
   const LcmAuthKey& key() const noexcept { return key_; }
