@@ -7,8 +7,6 @@ listener and the namespace set-up are lcm_netns.py's.
 from __future__ import annotations
 
 import json
-import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -27,12 +25,7 @@ START_UTIME = "1700000000000000"
 
 def run_scenario(name: str, out_dir: Path, timeout: float = 90.0) -> dict[str, Any]:
     """Runs scenario ``name`` of this file in a fresh network namespace; returns its result.json."""
-    out_dir.mkdir(parents=True, exist_ok=True)
-    proc = netns.run_private(__file__, [name, str(out_dir)], timeout=timeout)
-    (out_dir / "helper.log").write_text(proc.stdout + proc.stderr, encoding="utf-8")
-    if proc.returncode != 0:
-        raise RuntimeError(f"scenario {name} failed (rc {proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
-    return json.loads((out_dir / "result.json").read_text(encoding="utf-8"))
+    return lcm_netns.run_scenario(name, out_dir, timeout, script=__file__)
 
 
 def _station_command(command: int) -> bytes:
@@ -59,8 +52,6 @@ def _lockstep_run(out: Path, tag: str, key: Path | None, *, attack: bool) -> dic
     messages throughout: unauthenticated STOP and COMPENSATION_OFF, the same sealed with another
     key, altered (bad tag) and cut short, spoofed (80, −80) wheel commands at 200 Hz, and replays
     of the robot's own sealed frames. Returns what was injected and the listener's events."""
-    import lcm
-
     from vfo_py import lcm_auth
 
     auth = ["--key-file", str(key)] if key else []

@@ -42,10 +42,11 @@ def lcm_tool(name: str) -> str:
     return str(real) if real.is_file() else program(name)
 
 
-def run_scenario(name: str, out_dir: Path, timeout: float = 60.0) -> dict[str, Any]:
-    """Runs scenario ``name`` in a fresh network namespace; returns its result.json."""
+def run_scenario(name: str, out_dir: Path, timeout: float = 60.0, *, script: str | Path = __file__) -> dict[str, Any]:
+    """Runs scenario ``name`` of `script` (this file, or another scenario file that uses its
+    helpers) in a fresh network namespace; returns its result.json."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    proc = netns.run_private(__file__, [name, str(out_dir)], timeout=timeout)
+    proc = netns.run_private(script, [name, str(out_dir)], timeout=timeout)
     (out_dir / "helper.log").write_text(proc.stdout + proc.stderr, encoding="utf-8")
     if proc.returncode != 0:
         raise RuntimeError(f"scenario {name} failed (rc {proc.returncode}):\n{proc.stdout}\n{proc.stderr}")

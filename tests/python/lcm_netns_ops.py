@@ -17,18 +17,14 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+import lcm_netns  # noqa: E402
 from lcm_netns import URL, URL_RX, Listener, _start, _stop, lcm_tool, program  # noqa: E402
 from vfo_py import netns  # noqa: E402
 
 
 def run_scenario(name: str, out_dir: Path, timeout: float = 90.0) -> dict[str, Any]:
-    """Runs scenario ``name`` in a fresh network namespace; returns its result.json."""
-    out_dir.mkdir(parents=True, exist_ok=True)
-    proc = netns.run_private(__file__, [name, str(out_dir)], timeout=timeout)
-    (out_dir / "helper.log").write_text(proc.stdout + proc.stderr, encoding="utf-8")
-    if proc.returncode != 0:
-        raise RuntimeError(f"scenario {name} failed (rc {proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
-    return json.loads((out_dir / "result.json").read_text(encoding="utf-8"))
+    """Runs scenario ``name`` of this file in a fresh network namespace; returns its result.json."""
+    return lcm_netns.run_scenario(name, out_dir, timeout, script=__file__)
 
 
 def _thread_state(pid: int) -> dict[str, Any]:
