@@ -50,8 +50,8 @@ cpp-test: cpp
 py-test: install
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) -m pytest -q
 
-# make sanitize is not part of it: its build alone takes ~6.5 CPU-minutes (10 min wall on a loaded
-# 2-core machine), more than the suite's time budget allows.
+# make sanitize is not part of it (its build alone takes ~6.5 CPU-minutes, 8–10 min wall on 2 cores,
+# more than this suite's budget); CI (.ci/run) runs it after make test.
 test: cpp-test py-test fuzz-smoke
 
 # The GoogleTest suite (closed-loop simulations included) under ASan + UBSan in its own build
