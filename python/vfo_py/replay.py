@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
+import struct
 import sys
 from pathlib import Path
 from typing import Any, Sequence
@@ -157,32 +158,43 @@ _STATUS_FIELDS = ("t", "tau", "utime", "frame_sequence", "state", "compensation"
                   "theta_a", "e_a", "H", "omega_s_est", "v_s_est", "v_s_local_est", "last_latency")
 
 
+#: LCM log event header: sync word, event number, timestamp [us], channel length, data length
+#: (big-endian; lcm/eventlog.c).
+_EVENT_HEADER = struct.Struct(">IqqII")
+_EVENT_SYNC = 0xEDA1DA01
+_MAX_CHANNEL = 255  # LCM allows 63 characters; anything far beyond is not a channel
+
+
 def _read_events(path: Path) -> tuple[list[tuple[str, bytes]], bool]:
     """The log's events in order, and whether its end was cut off (a logger killed mid-write
-    leaves a truncated last event: what precedes it is kept)."""
-    import lcm
+    leaves a truncated last event: what precedes it is kept). The one reader of LCM logs here:
+    every header is checked against the file's size before anything is read (lcm.EventLog
+    trusts the lengths: a crafted 0x7fffffff data length crashed it).
 
-    log = lcm.EventLog(str(path), "r")
+        ValueError: a corrupt log (no sync word where an event must start, a channel length
+        beyond LCM's, a channel name that is not text), naming the byte offset.
+    """
+    data = path.read_bytes()
     events: list[tuple[str, bytes]] = []
-    truncated = False
-    try:
-        while True:
-            ev = log.read_next_event()
-            if ev is None:
-                break
-            events.append((ev.channel, ev.data))
-    except (OSError, ValueError, EOFError):
-        truncated = True
-    finally:
-        log.close()
-    if not truncated:  # the EventLog reader stops silently at a cut-off event: compare sizes
-        truncated = path.stat().st_size > _event_bytes(events)
-    return events, truncated
-
-
-def _event_bytes(events: list[tuple[str, bytes]]) -> int:
-    """Size of a log holding exactly `events` (28-byte header + channel + data each)."""
-    return sum(28 + len(ch.encode()) + len(data) for ch, data in events)
+    pos, size, head = 0, len(data), _EVENT_HEADER.size
+    while pos < size:
+        if size - pos < head:
+            return events, True
+        sync, _, _, channel_len, data_len = _EVENT_HEADER.unpack_from(data, pos)
+        if sync != _EVENT_SYNC:
+            raise ValueError(f"{path}: not an LCM log, or corrupt at byte {pos}: no event sync word there")
+        if channel_len > _MAX_CHANNEL:
+            raise ValueError(f"{path}: corrupt LCM log at byte {pos}: channel length {channel_len}")
+        end = pos + head + channel_len + data_len
+        if end > size:  # cut off: the header claims more than the file holds
+            return events, True
+        try:
+            channel = data[pos + head:pos + head + channel_len].decode("ascii")
+        except UnicodeDecodeError:
+            raise ValueError(f"{path}: corrupt LCM log at byte {pos}: the channel name is not text") from None
+        events.append((channel, data[pos + head + channel_len:end]))
+        pos = end
+    return events, False
 
 
 def _decode(kind: Any, data: bytes) -> Any:
@@ -447,10 +459,8 @@ def vision_frames(*, log_path: str | Path, channel: str | None = None,
 
     Raises:
         FileNotFoundError: no such log.
-        ValueError: an authenticated log and no ``key_file``.
+        ValueError: an authenticated log and no ``key_file``; a corrupt log.
     """
-    import lcm
-
     import vfo_lcm
 
     path = Path(log_path)
@@ -459,9 +469,7 @@ def vision_frames(*, log_path: str | Path, channel: str | None = None,
     channel = channel or DEFAULT_CHANNELS["vision"]
     rows: list[tuple[float, float, float, float, bool]] = []
     first_utime = last_utime = None
-    log = lcm.EventLog(str(path), "r")
-    events = [(ev.channel, ev.data) for ev in log if ev.channel == channel]
-    log.close()
+    events = [(ch, data) for ch, data in _read_events(path)[0] if ch == channel]
     events, _ = _authenticate(events, {"vision": channel}, key_file, path)
     for _, data in events:
         try:

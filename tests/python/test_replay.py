@@ -6,6 +6,9 @@ one log, a truncated last event."""
 from __future__ import annotations
 
 import math
+import struct
+import subprocess
+import sys
 from pathlib import Path
 
 import lcm
@@ -68,6 +71,49 @@ def test_replay_of_a_station_log_is_exact(tmp_path: Path) -> None:
     assert r.exact and r.config_matches
     assert len(r.status["t"]) == 200
     assert replay.main([str(path)]) == 0
+
+
+def test_the_log_reader_reads_what_lcm_eventlog_reads(tmp_path: Path) -> None:
+    # An independent reading of the same file: lcm's own EventLog.
+    path = tmp_path / "run.lcmlog"
+    _write_station_log(path, n=60)
+    log = lcm.EventLog(str(path), "r")
+    expected = [(ev.channel, ev.data) for ev in log]
+    log.close()
+    assert replay._read_events(path) == (expected, False)
+    assert len(expected) > 120
+
+
+def test_crafted_and_corrupt_logs_are_refused_or_reported_never_a_crash(tmp_path: Path) -> None:
+    path = tmp_path / "run.lcmlog"
+    _write_station_log(path)
+    good = path.read_bytes()
+    # Fault 7: an event whose data length is 0x7fffffff segfaulted lcm.EventLog. Now it is a
+    # truncated last event: what precedes it replays exactly, and the summary says so.
+    huge = tmp_path / "huge.lcmlog"
+    channel = CH["vision"].encode()
+    huge.write_bytes(good + struct.pack(">IqqII", 0xEDA1DA01, 10**6, 1, len(channel), 0x7FFFFFFF) + channel + b"xy")
+    r = replay.replay(log_path=huge)
+    assert r.truncated and r.exact and r.compared == 200, r.summary()
+    assert "truncated" in r.summary()
+    # Bytes that are not an event where one must start: a clear error naming the offset.
+    corrupt = tmp_path / "corrupt.lcmlog"
+    corrupt.write_bytes(good[:5000] + b"\x00" * 40 + good[5000:])
+    with pytest.raises(ValueError, match="corrupt at byte"):
+        replay.replay(log_path=corrupt)
+    long_channel = tmp_path / "channel.lcmlog"
+    long_channel.write_bytes(good + struct.pack(">IqqII", 0xEDA1DA01, 1, 1, 10**6, 0))
+    with pytest.raises(ValueError, match="channel length 1000000"):
+        replay.replay(log_path=long_channel)
+    # Through the program: one line, exit 2, nothing written.
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, "-m", "vfo_py", "replay", str(corrupt), "--out", str(out)],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2 and proc.stderr.count("\n") == 1 and "corrupt at byte" in proc.stderr, proc.stderr
+    assert not out.exists()
+    # vision_frames (vfo tune's input) reads through the same reader.
+    t, pose, valid = replay.vision_frames(log_path=huge)
+    assert len(t) == 200 and int(valid.sum()) == 196
 
 
 def test_default_channels_are_the_cpp_lcm_config():
