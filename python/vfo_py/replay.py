@@ -35,7 +35,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from vfo_py import _core, atomic
+from vfo_py import _core, atomic, lcm_messages
 from vfo_py.trace import REQUIRED_SIGNALS, Trace
 
 __all__ = ["ReplayResult", "replay", "to_trace", "vision_frames", "DEFAULT_CHANNELS", "main"]
@@ -197,11 +197,7 @@ def _read_events(path: Path) -> tuple[list[tuple[str, bytes]], bool]:
     return events, False
 
 
-def _decode(kind: Any, data: bytes) -> Any:
-    try:
-        return kind.decode(data)
-    except (ValueError, KeyError, IndexError):
-        return None
+_decode = lcm_messages.decode
 
 
 def _authenticate(events: list[tuple[str, bytes]], ch: dict[str, str], key_file: str | Path | None,
@@ -472,9 +468,8 @@ def vision_frames(*, log_path: str | Path, channel: str | None = None,
     events = [(ch, data) for ch, data in _read_events(path)[0] if ch == channel]
     events, _ = _authenticate(events, {"vision": channel}, key_file, path)
     for _, data in events:
-        try:
-            f = vfo_lcm.vision_pose_t.decode(data)
-        except ValueError:
+        f = _decode(vfo_lcm.vision_pose_t, data)
+        if f is None:
             continue
         pose = (f.theta, f.x, f.y)
         valid = bool(f.valid)

@@ -44,7 +44,7 @@ import time
 from pathlib import Path
 from typing import Any, Sequence
 
-from vfo_py import _core
+from vfo_py import _core, lcm_messages
 
 __all__ = ["COMMANDS", "DEFAULT_URL", "encode", "publish", "Schedule", "ScheduleResult", "run_schedule", "main_cmd",
            "main_schedule"]
@@ -235,9 +235,8 @@ def run_schedule(*, config: Any, url: str | None = None, station_command_channel
             _, data = verifier.verify(channel, data)
             if data is None:
                 return
-        try:
-            status = vfo_lcm.vfo_status_t.decode(data)
-        except ValueError:
+        status = lcm_messages.decode(vfo_lcm.vfo_status_t, data)
+        if status is None:  # not a whole status (cut short, foreign): ignored
             return
         seen["alive"] = True
         if seen["initial_sent"]:

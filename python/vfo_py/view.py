@@ -37,7 +37,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from vfo_py import atomic
+from vfo_py import atomic, lcm_messages
 from vfo_py.trace import Trace
 
 __all__ = ["new_recording", "close_recording", "log_trace", "write_trace", "LiveLogger", "run_live", "main", "TIMELINE"]
@@ -185,9 +185,8 @@ class LiveLogger:
             if data is None:
                 self.counts["rejected"] += 1
                 return
-        try:
-            msg = msg_type.decode(data)
-        except (ValueError, IndexError, TypeError):  # fingerprint mismatch or short message
+        msg = lcm_messages.decode(msg_type, data)
+        if msg is None:  # fingerprint mismatch or short message
             self.counts["bad"] += 1
             return
         self.counts[kind] += 1

@@ -116,6 +116,33 @@ def test_crafted_and_corrupt_logs_are_refused_or_reported_never_a_crash(tmp_path
     assert len(t) == 200 and int(valid.sum()) == 196
 
 
+def test_every_cut_of_every_vfo_message_decodes_to_none_never_raises(tmp_path: Path) -> None:
+    # Issue 12 fault 7: a truncated status message gave a struct.error traceback in vfo replay.
+    from vfo_py import lcm_messages
+
+    core = _core.StationCore.from_config()
+    whole = {vfo_lcm.vfo_status_t: core.status_bytes(), vfo_lcm.vision_pose_t: vfo_lcm.vision_pose_t().encode(),
+             vfo_lcm.mtv3_wheel_cmd_t: vfo_lcm.mtv3_wheel_cmd_t().encode(),
+             vfo_lcm.station_command_t: vfo_lcm.station_command_t().encode(),
+             vfo_lcm.mtv3_wheel_state_t: vfo_lcm.mtv3_wheel_state_t().encode()}
+    for kind, data in whole.items():
+        assert lcm_messages.decode(kind, data) is not None, kind
+        for n in range(len(data)):
+            assert lcm_messages.decode(kind, data[:n]) is None, (kind.__name__, n)
+    # A log whose status messages are all cut short: refused with one clear error.
+    path = tmp_path / "run.lcmlog"
+    _write_station_log(path, n=20)
+    log = lcm.EventLog(str(path), "r")
+    events = [(ev.channel, ev.data[:-3] if ev.channel == CH["status"] else ev.data) for ev in log]
+    log.close()
+    cut = lcm.EventLog(str(tmp_path / "cut.lcmlog"), "w", overwrite=True)
+    for k, (channel, data) in enumerate(events):
+        cut.write_event(10 * k, channel, data)
+    cut.close()
+    with pytest.raises(ValueError, match="no VFO_STATUS message decodes"):
+        replay.replay(log_path=tmp_path / "cut.lcmlog")
+
+
 def test_default_channels_are_the_cpp_lcm_config():
     lcm_config = _core.LcmConfig()
     assert CH == {
