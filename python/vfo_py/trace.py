@@ -112,6 +112,32 @@ SIGNAL_UNITS: dict[str, str | tuple[str, ...]] = {
 CSV_DIGITS = 9
 
 
+def _check_npz(path: Path) -> None:
+    """Raises ValueError unless `path` is a zip of ``.npy`` members, each holding exactly the
+    bytes its header's shape and dtype call for (an npz is a zip: a member's uncompressed size is
+    in the archive's directory)."""
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(path) as archive:
+            for info in archive.infolist():
+                with archive.open(info) as member:
+                    version = np.lib.format.read_magic(member)
+                    read_header = {(1, 0): np.lib.format.read_array_header_1_0,
+                                   (2, 0): np.lib.format.read_array_header_2_0}.get(version)
+                    if read_header is None:
+                        raise ValueError(f"member {info.filename!r}: .npy format {version} is not read here")
+                    shape, _, dtype = read_header(member)
+                    if dtype.hasobject:
+                        raise ValueError(f"member {info.filename!r} holds Python objects")
+                    need = int(np.prod(shape, dtype=object)) * dtype.itemsize
+                    have = info.file_size - member.tell()
+                    if need != have:
+                        raise ValueError(f"member {info.filename!r}: its header asks for {need} bytes, it holds {have}")
+    except (zipfile.BadZipFile, EOFError, OSError, ValueError, SyntaxError) as exc:
+        raise ValueError(f"{path}: not a vfo trace (.npz): {exc}") from None
+
+
 class Trace:
     """Signals of one experiment, one row per vision frame, and its metadata.
 
@@ -236,8 +262,11 @@ class Trace:
         """Loads a trace written by :meth:`to_npz` (``allow_pickle=False``).
 
         Raises:
-            ValueError: as for the constructor, or if ``meta_json`` is not valid JSON.
+            ValueError: as for the constructor, if ``meta_json`` is not valid JSON, or if the
+                file is not an npz archive of arrays whose headers agree with their sizes
+                (checked before anything is read: a crafted header cannot make it allocate).
         """
+        _check_npz(Path(path))
         with np.load(Path(path), allow_pickle=False) as z:
             signals = {k: z[k] for k in z.files if k != META_KEY}
             meta: dict[str, Any] = {}

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import json
 import math
+import subprocess
+import sys
+import zipfile
 
 import numpy as np
 import pytest
@@ -116,6 +119,30 @@ def test_npz_round_trip(tmp_path, synthetic_trace):
     for k in synthetic_trace.keys():
         assert back[k].dtype == synthetic_trace[k].dtype, k
         np.testing.assert_array_equal(back[k], synthetic_trace[k], err_msg=k)
+
+
+def test_crafted_empty_and_truncated_npz_files_are_refused_before_any_allocation(tmp_path, synthetic_trace):
+    # Issue 12: a crafted .npy header made np.load try to allocate 745 GiB; an empty or cut-off
+    # file gave a traceback. Each is now a ValueError naming the file, and `vfo plot` one line.
+    header = "{'descr': '<f8', 'fortran_order': False, 'shape': (100000000000,), }"
+    header += " " * (118 - len(header)) + "\n"
+    npy = b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header.encode() + bytes(64)
+    huge = tmp_path / "huge.npz"
+    with zipfile.ZipFile(huge, "w") as z:
+        z.writestr("t.npy", npy)
+    empty = tmp_path / "empty.npz"
+    empty.write_bytes(b"")
+    good = synthetic_trace.to_npz(tmp_path / "good.npz")
+    cut = tmp_path / "cut.npz"
+    cut.write_bytes(good.read_bytes()[: good.stat().st_size // 2])
+    for path, words in ((huge, "asks for 800000000000 bytes"), (empty, "not a zip file"), (cut, "not a vfo trace")):
+        with pytest.raises(ValueError, match=words):
+            Trace.from_npz(path)
+        proc = subprocess.run([sys.executable, "-m", "vfo_py", "plot", str(path), "--out", str(tmp_path / "fig")],
+                              capture_output=True, text=True, timeout=60)
+        assert proc.returncode == 2 and proc.stderr.count("\n") == 1 and str(path) in proc.stderr, proc.stderr
+        assert not (tmp_path / "fig").exists()
+    assert len(Trace.from_npz(good)) == len(synthetic_trace)
 
 
 def test_npz_without_suffix_is_written_where_asked(tmp_path, synthetic_trace):
