@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 from typing import Sequence
 
-from vfo_py import atomic
+from vfo_py import _core, atomic
 from vfo_py.progress import ProgressBar
 
 
@@ -20,11 +20,12 @@ def _paper(args: argparse.Namespace) -> int:
 
     grounds = list(experiment.PAPER_GROUNDS) if args.all_grounds else [args.ground]
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
+    config = experiment.resolve_config(args.config)  # a bad config: one line before any progress bar
     bar = ProgressBar(total=len(grounds) * 3, label="simulating")
-    runs = experiment.paper_runs_all_grounds(grounds=grounds, config=args.config, seed=args.seed, progress=bar.update)
+    runs = experiment.paper_runs_all_grounds(grounds=grounds, config=config, seed=args.seed, progress=bar.update)
     bar.close()
+    out.mkdir(parents=True, exist_ok=True)  # after the runs: a bad config leaves no empty directory
     entries: dict[str, dict] = {}
     bar = ProgressBar(total=len(grounds), label="plotting")
     for ground, traces in runs.items():
@@ -204,7 +205,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     paper = sub.add_parser("paper", help="reproduce the paper's section 4 on grounds A, B, C")
     which = paper.add_mutually_exclusive_group()
-    which.add_argument("--ground", default="A", help="ground preset (A, B, C, adhesive)")
+    presets = list(_core.ground_preset_names())
+    which.add_argument("--ground", default="A", choices=presets, help=f"ground preset ({', '.join(presets)})")
     which.add_argument("--all-grounds", action="store_true", help="run A, B and C and write one report")
     paper.add_argument("--config", default=None, help="TOML file (default: the paper's values)")
     paper.add_argument("--seed", type=int, default=None, help="vision noise seed")

@@ -76,3 +76,22 @@ def test_programs_print_their_version(program) -> None:
 
     res = subprocess.run([lcm_netns.program(program), "--version"], capture_output=True, text=True, timeout=30)
     assert res.returncode == 0 and res.stdout.strip() == f"{program} {__version__}"
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (["--ground", "D"], "invalid choice: 'D'"),  # argparse's error: usage and one error line
+        (["--config", "BAD"], "VfoParams.k1 must be finite and > 0, got -1"),
+    ],
+)
+def test_paper_with_a_bad_ground_or_config_draws_nothing_and_writes_nothing(tmp_path: Path, args, words) -> None:
+    # Issues 11/12: `vfo paper --ground D` drew half a progress bar before the error and left an
+    # empty output directory.
+    (tmp_path / "bad.toml").write_text("[controller]\nk1 = -1\n", encoding="utf-8")
+    args = [str(tmp_path / "bad.toml") if a == "BAD" else a for a in args]
+    proc = _vfo("paper", *args, "--out", str(tmp_path / "out"))
+    assert proc.returncode == 2, proc.stderr
+    assert words in proc.stderr and "simulating" not in proc.stderr + proc.stdout, proc.stderr
+    assert proc.stderr.strip().splitlines()[-1].startswith("vfo")
+    assert not (tmp_path / "out").exists()
