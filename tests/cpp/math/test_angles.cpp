@@ -1,4 +1,8 @@
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +22,44 @@ TEST(WrapAngle, MapsIntoHalfOpenInterval) {
     EXPECT_LE(w, kPi);
     EXPECT_NEAR(std::remainder(a - w, 2.0 * kPi), 0.0, 1e-9);
   }
+}
+
+// wrap_angle's exact remainder (angles.cpp) against the libm definition it replaces, bit for bit
+// (zeros' signs included): magnitudes from 2⁻³⁰ to 2⁴⁰ rad, and the ties and near-ties around
+// multiples of π where the quotient's rounding is decided.
+TEST(WrapAngle, BitIdenticalToRemainderDefinition) {
+  const auto reference = [](double a) {
+    if (!std::isfinite(a)) return a;
+    double w = std::remainder(a, 2.0 * kPi);
+    if (w <= -kPi) w += 2.0 * kPi;
+    return w;
+  };
+  const auto bits = [](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  int mismatches = 0;
+  const auto check = [&](double a) {
+    if (bits(wrap_angle(a)) != bits(reference(a)) && !(std::isnan(a))) ++mismatches;
+  };
+  std::mt19937_64 rng(11);
+  for (int e = -30; e <= 40; ++e) {
+    std::uniform_real_distribution<double> u(-std::ldexp(1.0, e), std::ldexp(1.0, e));
+    for (int k = 0; k < 2000; ++k) check(u(rng));
+  }
+  for (long m = -3000; m <= 3000; ++m) {
+    double x = static_cast<double>(m) * kPi;
+    for (int s = 0; s < 3; ++s, x = std::nextafter(x, 1e300)) {
+      check(x);
+      check(std::nextafter(x, -1e300));
+    }
+    check(static_cast<double>(m) * (2.0 * kPi));
+  }
+  for (double a : {0.0, -0.0, 4.2e8, -4.3e8, 1e300, std::numeric_limits<double>::denorm_min()}) check(a);
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_TRUE(std::isnan(wrap_angle(std::nan(""))));
+  EXPECT_EQ(wrap_angle(std::numeric_limits<double>::infinity()), std::numeric_limits<double>::infinity());
 }
 
 // A direction turning steadily through many revolutions: Atan2c must follow it without the
