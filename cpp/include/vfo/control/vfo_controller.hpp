@@ -8,6 +8,8 @@
 /// θ_a = Atan2c(σH3, σH2) with σ = sgn(u2t) (13), e_a = θ_a − θ (14), θ̇_a (17),
 /// u1 = k1 e_a + θ̇_a − ω_s (19), u2 = H2 cos θ + H3 sin θ (20).
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "vfo/control/skid_slip.hpp"
@@ -64,5 +66,40 @@ class VfoController {
   bool has_theta_a_ = false;
   double theta_a_ = 0.0;  // [rad]
 };
+
+// Inline: a few dozen flops around three libm calls, so a call and the 120-byte result written
+// through memory cost a fifth of it (bench_floors.cpp compares it with a plain-doubles floor).
+inline VfoOutput VfoController::compute(const ReferenceSample& ref, const Eigen::Vector3d& q,
+                                        const SkidSlip& slip) noexcept {
+  VfoOutput out;
+  const double theta = theta_unwrapper_.unwrap(q[0]);
+  const Eigen::Vector2d g2(std::cos(theta), std::sin(theta));
+  const Eigen::Vector2d e_pos = ref.position() - q.tail<2>();
+
+  // (22) and (20): u2 needs only H*, so it is computed before Ḣ* (no algebraic loop).
+  out.H = params_.kp * e_pos + ref.velocity() - slip.v_s;
+  out.u2 = out.H.dot(g2);
+  const Eigen::Vector2d de_pos = ref.velocity() - (g2 * out.u2 + slip.v_s);
+  out.dH = params_.kp * de_pos + ref.acceleration() - slip.acceleration(out.u2);
+
+  const double sigma = ref.u2 < 0.0 ? -1.0 : 1.0;  // sgn(u2t), footnote 4
+  const double h_norm_sq = out.H.squaredNorm();
+  out.in_vicinity = !(std::sqrt(h_norm_sq) > params_.epsilon);
+  if (!out.in_vicinity) {
+    // The first θ_a is taken on the branch nearest θ, so that |e_a(0)| ≤ π.
+    const double previous = has_theta_a_ ? theta_a_ : theta;
+    theta_a_ = atan2c(sigma * out.H[1], sigma * out.H[0], previous);
+    out.dtheta_a = (out.dH[1] * out.H[0] - out.H[1] * out.dH[0]) / h_norm_sq;  // (17)
+  } else {
+    if (!has_theta_a_) theta_a_ = theta;  // nothing to hold yet: keep the current heading
+    out.dtheta_a = 0.0;
+  }
+  has_theta_a_ = true;
+  out.theta_a = theta_a_;
+  out.e_a = theta_a_ - theta;                                         // (14)
+  out.u1 = params_.k1 * out.e_a + out.dtheta_a - slip.omega_s;        // (19)
+  out.e << wrap_angle(ref.theta - theta), e_pos;                      // (3)
+  return out;
+}
 
 }  // namespace vfo
