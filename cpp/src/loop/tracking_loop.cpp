@@ -159,8 +159,12 @@ void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose,
   // applied over the exposure interval that starts at this frame.
   history_.push(t + params_.vision_latency, status_.command.u_applied);
   const Eigen::Vector2d u = history_.at(t);
-  estimator_.record_control(t, u[0], u[1]);
-  observer_.record_control(t, u[0], u[1]);
+  // Only the estimator in use (its kind is fixed at construction; the other one is never read).
+  if (use_observer_) {
+    observer_.record_control(t, u[0], u[1]);
+  } else {
+    estimator_.record_control(t, u[0], u[1]);
+  }
 }
 
 }  // namespace vfo

@@ -117,10 +117,19 @@ class SkidSlipObserver {
   using Vec10 = Eigen::Matrix<double, 10, 1>;
 
   void publish(const Eigen::Vector3d& phi) noexcept;
+  // ph_ ← F ph_ Fᵀ for F = I with row 0 = [1, fᵀ].
+  void predict_heading_covariance(const Eigen::Vector3d& f) noexcept;
+  // ph_ ← (I − K e0ᵀ) ph_ (I − K e0ᵀ)ᵀ + r_theta_ K Kᵀ.
+  void correct_heading_covariance(const Vec4& K) noexcept;
+  // pp_ ← F pp_ Fᵀ for F = I with rows 0, 1 replaced (f: their columns 2–9).
+  void predict_position_covariance(const double (&f)[2][8]) noexcept;
+  // pp_ ← (I − K H) pp_ (I − K H)ᵀ + r_position_ K Kᵀ, H = [I2 0].
+  void correct_position_covariance(const Eigen::Matrix<double, 10, 2>& K) noexcept;
 
   SkidSlipObserverParams params_;
   double r_theta_;     // σy² of the heading [rad²]
   double r_position_;  // σy² per position axis [m²]
+  double tan_max_skid_angle_ = 0.0;  // tan(max_skid_angle), for the sliding guard [-]
   bool initialised_ = false;
   double t_ = 0.0;                                  // [s] last frame
   Eigen::Vector3d phi_ = Eigen::Vector3d::Zero();   // φ of the last frame
