@@ -173,7 +173,7 @@ def _tune(args: argparse.Namespace) -> int:
                + (f" --kind {kind}" if kind else "") + f" --seeds {' '.join(map(str, args.seeds))}"
                + (" --quick" if args.quick else ""))
     result = tune.tune(recording=recording, out=args.out, kind=args.kind, seeds=args.seeds, workers=args.workers,
-                       quick=args.quick, command=command)
+                       quick=args.quick, command=command, scheduler=args.scheduler, dask_local=args.dask_local)
     print(result.fragment, end="")
     print(f"written {', '.join(str(p) for p in result.files.values())}")
     return 0
@@ -235,7 +235,9 @@ def build_parser() -> argparse.ArgumentParser:
     tune.add_argument("--kind", choices=("paper", "observer"), default=None, help="estimator (default: the recording's)")
     tune.add_argument("--config", default=None, help="LCM log: the TOML the run used (default: built-in)")
     tune.add_argument("--out", default="results/tune", help="output directory")
-    tune.add_argument("--workers", type=int, default=2, help="parallel simulations (default 2)")
+    from vfo_py.sweep import add_backend_arguments
+
+    add_backend_arguments(tune)  # --workers, and --scheduler / --dask-local as for vfo sweep
     tune.add_argument("--seeds", type=int, nargs="+", default=[1, 2], help="vision-noise seeds (default 1 2)")
     tune.add_argument("--quick", action="store_true", help="short runs, small grid")
     tune.set_defaults(func=_tune)

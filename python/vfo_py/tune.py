@@ -33,7 +33,9 @@ simulation (issue "compensation without hand tuning", point 2).
    a cyclic coordinate search of δω, δx, δy over a grid in [0, 1]; kind ``observer``: one
    "bandwidth" scale of its random-walk rates (skid, yaw skid, coefficient, drift) on a log grid,
    the measurement side (position/heading noise) following the estimated σy. Every candidate
-   set runs as one :func:`vfo_py.sweep.run_sweep` in a process pool, with its progress bar.
+   set runs as one :func:`vfo_py.sweep.run_sweep`, with its progress bar, on the sweep's backend
+   (:func:`vfo_py.sweep.map_parallel`: the process pool, or Dask with ``scheduler`` /
+   ``dask_local``; a ``dask_local`` cluster is started once for the whole search).
 
 3. :func:`tune` writes ``tune.toml`` (the changed keys only, commented) and ``tune.md`` (noise
    estimates against the configured truth when known, the search table).
@@ -41,12 +43,13 @@ simulation (issue "compensation without hand tuning", point 2).
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import statistics
 from math import comb
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Iterator, Mapping, Sequence
 
 import numpy as np
 
@@ -416,10 +419,32 @@ def _values(toml_text: str) -> dict[str, Any]:
     return out
 
 
+@contextlib.contextmanager
+def _backend(*, scheduler: str | None, dask_local: int | None) -> Iterator[str | None]:
+    """The Dask scheduler address the sweeps of one search share: ``scheduler`` itself, or a
+    LocalCluster of ``dask_local`` workers started once for all of them (not once per sweep);
+    None for the process pool."""
+    from vfo_py import sweep
+
+    if scheduler is not None and dask_local is not None:
+        raise ValueError("give either scheduler or dask_local, not both")
+    if dask_local is None:
+        yield scheduler
+        return
+    if isinstance(dask_local, bool) or not isinstance(dask_local, int) or dask_local < 1:
+        raise ValueError(f"dask_local must be an integer >= 1, got {dask_local!r}")
+    client = sweep._dask_client(scheduler=None, workers=dask_local)
+    try:
+        yield client.scheduler.address
+    finally:
+        client.close()
+
+
 def _evaluate(*, config: str, cases: Sequence[Mapping[str, float]], seeds: Sequence[int], workers: int,
-              progress: bool) -> list[dict[str, Any]]:
-    """One sweep of ``cases`` × ``seeds`` on ``config``; per case its keys and the means over the
-    seeds of ``rms_on`` (with ``rms_on_std``), ``rms_off`` and ``ratio``."""
+              progress: bool, scheduler: str | None = None) -> list[dict[str, Any]]:
+    """One sweep of ``cases`` × ``seeds`` on ``config`` (on the Dask ``scheduler`` if given, else
+    the process pool); per case its keys and the means over the seeds of ``rms_on`` (with
+    ``rms_on_std``), ``rms_off`` and ``ratio``."""
     from vfo_py import sweep
 
     if not cases:
@@ -430,7 +455,7 @@ def _evaluate(*, config: str, cases: Sequence[Mapping[str, float]], seeds: Seque
     keys = [[k for k in c if k != "scale"] for c in cases]  # "scale" labels a case, it is no config key
     spec = {"seeds": list(seeds), "grounds": [values["ground.preset"]], "base": config,
             "cases": [{**ground, **{k: c[k] for k in ks}} for c, ks in zip(cases, keys)]}
-    rows = sweep.run_sweep(spec=spec, workers=workers, progress=progress)
+    rows = sweep.run_sweep(spec=spec, workers=workers, progress=progress, scheduler=scheduler)
     out = []
     for c, ks in zip(cases, keys):
         mine = [r for r in rows if all(r[k] == c[k] for k in ks)]
@@ -476,6 +501,8 @@ def search(
     rounds: int | None = None,
     quick: bool = False,
     progress: bool = True,
+    scheduler: str | None = None,
+    dask_local: int | None = None,
 ) -> SearchResult:
     """Chooses the estimator's parameters on the simulator described by ``config`` (TOML text).
 
@@ -490,8 +517,11 @@ def search(
             (observer); None: 1 with ``quick``, else 2 (paper) and 1 (observer).
         quick: the small grid.
         progress: draw each sweep's progress bar.
+        scheduler, dask_local: run the sweeps on this Dask scheduler, or on a LocalCluster of this
+            many workers (started once for the search); neither: the process pool. Every run is
+            deterministic, so the result is the same on every backend.
     Raises:
-        ValueError: an unknown kind, no seeds, or a bad config value (named).
+        ValueError: an unknown kind, no seeds, a bad backend, or a bad config value (named).
     """
     values = _values(config)
     kind = kind or values["estimator.kind"]
@@ -505,12 +535,21 @@ def search(
     seeds = [int(s) for s in seeds]
     if not seeds:
         raise ValueError("seeds must not be empty")
+    with _backend(scheduler=scheduler, dask_local=dask_local) as address:
+        return _search(config=config, values=values, kind=kind, seeds=seeds, workers=workers, grid=grid,
+                       rounds=rounds, quick=quick, progress=progress, scheduler=address)
+
+
+def _search(*, config: str, values: Mapping[str, Any], kind: str, seeds: list[int], workers: int,
+            grid: Sequence[float] | None, rounds: int | None, quick: bool, progress: bool,
+            scheduler: str | None) -> SearchResult:
     evaluated: dict[tuple[float, ...], dict[str, Any]] = {}
     table: list[dict[str, Any]] = []
 
     def evaluate(candidates: Sequence[Mapping[str, float]]) -> None:
         new = list({tuple(c.values()): dict(c) for c in candidates if tuple(c.values()) not in evaluated}.values())
-        for entry in _evaluate(config=config, cases=new, seeds=seeds, workers=workers, progress=progress):
+        for entry in _evaluate(config=config, cases=new, seeds=seeds, workers=workers, progress=progress,
+                               scheduler=scheduler):
             evaluated[tuple(entry[k] for k in new[0])] = entry
             table.append(entry)
 
@@ -703,6 +742,8 @@ def tune(
     quick: bool = False,
     progress: bool = True,
     command: str = "vfo tune",
+    scheduler: str | None = None,
+    dask_local: int | None = None,
 ) -> TuneResult:
     """Estimates the noises, searches the estimator's parameters and writes into ``out``:
     ``tune.toml`` (the fragment), ``tune.md`` (the report) and ``tune_sim.toml`` (the simulation
@@ -717,16 +758,21 @@ def tune(
         quick: short schedule and small grid.
         progress: progress bars on stderr.
         command: the command line, quoted in the report.
+        scheduler, dask_local: the simulations' backend (see :func:`search`); one LocalCluster
+            serves every sweep of the call.
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     noise = estimate_noise(recording=recording)
     kind = kind or _values(recording.config_text)["estimator.kind"]
     sim = simulation_config(recording=recording, noise=noise, kind=kind, quick=quick)
-    found = search(config=sim, kind=kind, seeds=seeds, workers=workers, quick=quick, progress=progress)
-    start_case = {k: v for k, v in found.start.items() if k != "scale"}
     baseline_config = simulation_config(recording=recording, noise=noise, kind=kind, quick=quick, filter_noise=False)
-    [base] = _evaluate(config=baseline_config, cases=[start_case], seeds=found.seeds, workers=workers, progress=progress)
+    with _backend(scheduler=scheduler, dask_local=dask_local) as address:
+        found = search(config=sim, kind=kind, seeds=seeds, workers=workers, quick=quick, progress=progress,
+                       scheduler=address)
+        start_case = {k: v for k, v in found.start.items() if k != "scale"}
+        [base] = _evaluate(config=baseline_config, cases=[start_case], seeds=found.seeds, workers=workers,
+                           progress=progress, scheduler=address)
 
     tuned = config_io.loads(sim)
     config_io.apply_overrides(tuned, {k: v for k, v in found.best.items() if k != "scale"})
