@@ -67,6 +67,10 @@ inline double field_cos(double a) noexcept {
 
 }  // namespace
 
+// Two builds of the sum over modes, chosen at load time: AVX (four lanes) where the CPU has it,
+// SSE2 otherwise. AVX without FMA performs the same IEEE operations per lane, and the sum over
+// terms stays sequential, so both give the same bits (tests/cpp/plant: FrictionField).
+__attribute__((target_clones("avx", "default")))
 double FrictionField::shape(double x, double y) const noexcept {
   if (amplitude_ == 0.0) return 0.0;
   std::array<double, kModes> terms;
@@ -74,6 +78,23 @@ double FrictionField::shape(double x, double y) const noexcept {
   double sum = 0.0;
   for (double term : terms) sum += term;
   return std::sqrt(2.0 / kModes) * sum;
+}
+
+__attribute__((target_clones("avx", "default")))
+void FrictionField::factors(const double (&x)[3], const double (&y)[3], double (&out)[3]) const noexcept {
+  if (amplitude_ == 0.0) {
+    out[0] = out[1] = out[2] = 1.0;
+    return;
+  }
+  std::array<double, kModes> terms[3];
+  for (int p = 0; p < 3; ++p) {
+    for (int i = 0; i < kModes; ++i) terms[p][i] = field_cos(kx_[i] * x[p] + ky_[i] * y[p] + phase_[i]);
+  }
+  double sum[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < kModes; ++i) {  // each sum in the order of shape()
+    for (int p = 0; p < 3; ++p) sum[p] += terms[p][i];
+  }
+  for (int p = 0; p < 3; ++p) out[p] = std::max(1.0 + amplitude_ * (std::sqrt(2.0 / kModes) * sum[p]), kMinFactor);
 }
 
 double FrictionField::factor(double x, double y) const noexcept {

@@ -144,10 +144,8 @@ void Mtv3Plant::set_wheel_command(double omega_left, double omega_right) {
   command_ = {omega_left, omega_right};
 }
 
-Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
+Mtv3Plant::State Mtv3Plant::derivative(const State& x, double c, double s) const {
   const Mtv3Params& p = params_;
-  const double c = std::cos(x[kTheta]);
-  const double s = std::sin(x[kTheta]);
   const double w = x[kYawRate];
   const double r = p.wheel_radius;
   const double half_b = p.track_width / 2.0;
@@ -160,13 +158,13 @@ Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
   const Eigen::Vector2d rim_l(r * x[kWheelL], 0.0);
   const Eigen::Vector2d rim_r(r * x[kWheelR], 0.0);
   const Eigen::Vector2d f_l = creep_force(point_velocity(vel_body, w, arm_l) - rim_l,
-                                          contact_factor_[0] * ground_.mu * normal_[0],
+                                          max_force_[0],
                                           ground_.creep_longitudinal, ground_.creep_lateral);
   const Eigen::Vector2d f_r = creep_force(point_velocity(vel_body, w, arm_r) - rim_r,
-                                          contact_factor_[1] * ground_.mu * normal_[1],
+                                          max_force_[1],
                                           ground_.creep_longitudinal, ground_.creep_lateral);
   const Eigen::Vector2d f_s = creep_force(point_velocity(vel_body, w, arm_s),
-                                          contact_factor_[2] * ground_.support_mu * normal_[2],
+                                          max_force_[2],
                                           ground_.support_creep, ground_.support_creep);
   const Eigen::Vector2d f_body = f_l + f_r + f_s;
 
@@ -201,26 +199,37 @@ Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
   return dx;
 }
 
-void Mtv3Plant::update_contact_friction() {
+void Mtv3Plant::update_contact_friction(double c, double s) {
   if (field_.uniform()) {
     contact_factor_.setOnes();
-    return;
+  } else {
+    sample_contact_friction(c, s);
   }
+  // (factor × μ) × N, the order the creep law had it in.
+  max_force_[0] = contact_factor_[0] * ground_.mu * normal_[0];
+  max_force_[1] = contact_factor_[1] * ground_.mu * normal_[1];
+  max_force_[2] = contact_factor_[2] * ground_.support_mu * normal_[2];
+}
+
+void Mtv3Plant::sample_contact_friction(double c, double s) {
   const Mtv3Params& p = params_;
-  const double c = std::cos(state_[kTheta]);
-  const double s = std::sin(state_[kTheta]);
   const double half_b = p.track_width / 2.0;
   // Contact arms from the CoM (body frame): left wheel, right wheel, support.
   const Eigen::Vector2d arms[3] = {{-p.com_offset, half_b}, {-p.com_offset, -half_b}, {p.support_x - p.com_offset, 0.0}};
+  double x[3], y[3], factor[3];
   for (int i = 0; i < 3; ++i) {
-    contact_factor_[i] = field_.factor(state_[kComX] + c * arms[i].x() - s * arms[i].y(),
-                                       state_[kComY] + s * arms[i].x() + c * arms[i].y());
+    x[i] = state_[kComX] + c * arms[i].x() - s * arms[i].y();
+    y[i] = state_[kComY] + s * arms[i].x() + c * arms[i].y();
   }
+  field_.factors(x, y, factor);
+  contact_factor_ << factor[0], factor[1], factor[2];
 }
 
 void Mtv3Plant::rk4_step(double h) {
-  update_contact_friction();
-  const State k1 = derivative(state_);
+  const double c = std::cos(state_[kTheta]);
+  const double s = std::sin(state_[kTheta]);
+  update_contact_friction(c, s);
+  const State k1 = derivative(state_, c, s);
   const State k2 = derivative(state_ + 0.5 * h * k1);
   const State k3 = derivative(state_ + 0.5 * h * k2);
   const State k4 = derivative(state_ + h * k3);

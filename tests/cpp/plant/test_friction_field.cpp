@@ -105,6 +105,27 @@ TEST(FrictionField, FactorIsOnePlusAmplitudeTimesShapeAboveTheFloor) {
   }
 }
 
+// factors() (three contacts in one pass, what the plant calls) is factor() at each point, bit for
+// bit, whichever build of the mode sum (AVX or SSE2) the CPU selects; uniform ground gives ones.
+TEST(FrictionField, FactorsOfThreePointsAreFactorBitForBit) {
+  const FrictionField field(0.3, kPatch, 5);
+  int differing = 0;
+  for (int i = 0; i < 500; ++i) {
+    const double x[3] = {0.013 * i - 2.0, 0.7 - 0.011 * i, 0.029 * i};
+    const double y[3] = {0.5 - 0.017 * i, 0.023 * i - 1.0, -0.007 * i};
+    double out[3];
+    field.factors(x, y, out);
+    for (int p = 0; p < 3; ++p) {
+      if (out[p] != field.factor(x[p], y[p])) ++differing;
+    }
+  }
+  EXPECT_EQ(differing, 0);
+  double ones[3];
+  FrictionField().factors({0.1, 0.2, 0.3}, {0.0, 1.0, 2.0}, ones);
+  EXPECT_EQ(ones[0], 1.0);
+  EXPECT_EQ(ones[2], 1.0);
+}
+
 // With a = 1 the raw 1 + f dips below 0.1 on ≈ 18 % of the area (f < −0.9); μ must not.
 TEST(FrictionField, FloorKeepsFrictionPositive) {
   const FrictionField field(1.0, kPatch, 2);

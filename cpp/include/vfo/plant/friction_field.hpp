@@ -55,6 +55,10 @@ class FrictionField {
   /// μ(x, y)/μ0 = max(1 + a f(x, y), kMinFactor); exactly 1.0 when mu_variation is 0.
   double factor(double x, double y) const noexcept;
 
+  /// factor() at the three points (x[i], y[i]) into out[i], bit for bit, in one pass (the three
+  /// sums over modes interleave instead of waiting on each other).
+  void factors(const double (&x)[3], const double (&y)[3], double (&out)[3]) const noexcept;
+
   double mu_variation() const noexcept { return amplitude_; }
   bool uniform() const noexcept { return amplitude_ == 0.0; }
 

@@ -8,6 +8,8 @@
 /// Frames: body frame at the wheel-axle midpoint P, x forward, y to the left. The pose
 /// q = [θ, x, y] is that of P (the point of the kinematic model (1)); θ is continuous.
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "vfo/plant/friction_field.hpp"
@@ -115,17 +117,23 @@ class Mtv3Plant {
   enum Index { kTheta = 0, kComX, kComY, kVelX, kVelY, kYawRate, kWheelL, kWheelR,
                kTorqueL, kTorqueR, kIntegralL, kIntegralR };
 
-  State derivative(const State& s) const;
-  // Samples the friction field at the three contacts of state_ into contact_factor_. Done once
-  // per RK4 step (≤ 1 ms, ≤ 1 mm of travel against patch wavelengths of several cm): μ is
-  // held over the step, which costs a quarter of sampling it at every stage.
-  void update_contact_friction();
+  // ẋ at x, given c = cos x[kTheta] and s = sin x[kTheta] (the first RK4 stage shares them with
+  // update_contact_friction).
+  State derivative(const State& x, double c, double s) const;
+  State derivative(const State& x) const { return derivative(x, std::cos(x[kTheta]), std::sin(x[kTheta])); }
+  // Samples the friction field at the three contacts of state_ (heading cos c, sin s) into
+  // contact_factor_ and the contacts' μN into max_force_. Done once per RK4 step (≤ 1 ms, ≤ 1 mm
+  // of travel against patch wavelengths of several cm): μ is held over the step, which costs a
+  // quarter of sampling it at every stage.
+  void update_contact_friction(double c, double s);
+  void sample_contact_friction(double c, double s);  // contact_factor_ from the field
   void rk4_step(double h);
 
   Mtv3Params params_;
   GroundParams ground_;
   FrictionField field_;
   Eigen::Vector3d contact_factor_ = Eigen::Vector3d::Ones();  // [-] local μ/μ0: left, right, support
+  double max_force_[3] = {0.0, 0.0, 0.0};  // [N] μ N of each contact over the current RK4 step
   Eigen::Vector3d normal_ = Eigen::Vector3d::Zero();  // [N] left, right, support
   double step_ = 1e-3;                                // [s]
   State state_ = State::Zero();
