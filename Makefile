@@ -103,11 +103,13 @@ demo: install
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) -m vfo_py.demo
 
 # Benchmarks (not tests: nothing fails on speed); writes bench/results.json and bench/RESULTS.md.
+# BENCH_BEFORE=path/to/vfo_bench of a reference build adds the plant and experiment speed-ups.
 bench: install
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake -S . -B $(CPP_BUILD) -G Ninja -DVFO_BUILD_TESTS=ON -DVFO_BUILD_BENCHMARKS=ON \
 	  -DPython_EXECUTABLE=$(CURDIR)/$(PY) -DCMAKE_BUILD_TYPE=Release
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build $(CPP_BUILD) -j2 --target vfo_bench vfo-station vfo-robot-sim vfo_lcm_peer
-	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) bench/run_all.py --cpp-bench $(CPP_BUILD)/bench/vfo_bench
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) bench/run_all.py --cpp-bench $(CPP_BUILD)/bench/vfo_bench \
+	  $(if $(BENCH_BEFORE),--before-bench $(BENCH_BEFORE))
 
 clean:
 	rm -rf build $(VENV) results

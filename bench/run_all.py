@@ -28,7 +28,7 @@ from typing import Any
 
 BENCH = Path(__file__).resolve().parent
 ROOT = BENCH.parent
-PY_BENCHES = ("bench_loop", "bench_experiment", "bench_sweep")
+PY_BENCHES = ("bench_loop", "bench_experiment", "bench_sweep", "bench_dask")
 LCM_RUNNER = BENCH / "lcm" / "run_lcm.py"
 FRAMES_90S = 5760  # 90 s at 64 Hz
 SIMULATED_S = 90.0
@@ -140,38 +140,76 @@ def _targets(cpp: dict[str, dict[str, float]], py: dict[str, dict[str, Any]], lc
     ]
 
 
-# Issue 13's speed targets as ratios measured in one run: the code against a floor timed beside it
-# (bench/cpp/bench_floors.cpp), and against the code of a reference build (--before-bench).
+# Issue 13's speed targets as ratios measured in one run: each figure against a floor timed beside
+# it (bench/cpp/bench_floors.cpp; the single-worker rate; the process pool), and the plant and the
+# experiment against the same benchmarks of a reference build of the code before (--before-bench).
 BEFORE_FILTER = "VfoLaw|Mtv3Plant_advance|PaperExperiment|TrackingLoop_step"
 
 
-def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]]) -> list[dict[str, Any]]:
+def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]],
+            py: dict[str, dict[str, Any]]) -> list[dict[str, Any]]:
+    """One row per target: figure, its floor (what and its time), the figure's time, ratio, target,
+    met. Times are CPU-time medians [ns] for C++ and wall times [s] for the sweeps."""
     cpu = lambda d, name: d.get(name, {}).get("cpu_median_ns")  # noqa: E731
     rows: list[dict[str, Any]] = []
-    floor, after = cpu(cpp, "BM_VfoLaw_floor"), cpu(cpp, "BM_VfoLaw_controller")
-    if floor and after:
-        rows.append({"figure": "VfoController::compute / plain-doubles law", "floor_ns": floor, "before_ns": cpu(before, "BM_VfoLaw_controller"),
-                     "after_ns": after, "ratio": after / floor, "target": "≤ 1.2×", "met": after / floor <= 1.2})
-    for name, label in [(f"BM_Mtv3Plant_advance_1ms/{g}", f"Mtv3Plant 1 ms step, ground {g}") for g in ("A", "B", "C", "A_uniform")] + \
+
+    def add(figure: str, floor: str, floor_value: float | None, value: float | None, ratio: float | None,
+            target: str, met: bool, unit: str = "ns") -> None:
+        rows.append({"figure": figure, "floor": floor, "floor_value": floor_value, "value": value, "unit": unit,
+                     "ratio": ratio, "target": target, "met": bool(met)})
+
+    floor, law = cpu(cpp, "BM_VfoLaw_floor"), cpu(cpp, "BM_VfoLaw_controller")
+    if floor and law:
+        add("`VfoController::compute`", "plain-doubles (10)–(20), no Eigen, no status (`BM_VfoLaw_floor`)",
+            floor, law, law / floor, "≤ 1.2×", law / floor <= 1.2)
+    floor, loop = cpu(cpp, "BM_TrackingLoop_floor"), cpu(cpp, "BM_TrackingLoop_observer")
+    if floor and loop:
+        add("`TrackingLoop` step, `observer` estimator (`BM_TrackingLoop_observer`)",
+            "sum of plain-doubles parts: circle reference, 3 Kalman axes, observer, law, wheel mapping "
+            "(`BM_TrackingLoop_floor`)", floor, loop, loop / floor, "≤ 1.25×", loop / floor <= 1.25)
+    for name, label in [(f"BM_Mtv3Plant_advance_1ms/{g}", f"`Mtv3Plant` 1 ms step, ground {g}") for g in ("A", "B", "C", "A_uniform")] + \
             [(f"BM_PaperExperiment_90s/{g}", f"90 s paper experiment, ground {g}") for g in "ABC"]:
         b, a = cpu(before, name), cpu(cpp, name)
         if b and a:
-            rows.append({"figure": f"{label}: speed-up before/after", "floor_ns": None, "before_ns": b, "after_ns": a,
-                         "ratio": b / a, "target": "≥ 2×", "met": b / a >= 2.0})
+            add(label, "the same benchmark of the code before (--before-bench)", b, a, b / a, "≥ 2× faster", b / a >= 2.0)
+    sw = py.get("bench_sweep", {})
+    if "single_worker_runs_per_s" in sw:
+        ideal = sw["runs"] / (2.0 * sw["single_worker_runs_per_s"])  # [s] at twice the single-worker rate
+        eff = sw["process_parallel_efficiency"]
+        add(f"{sw['runs']}-run sweep on 2 workers (process pool)", "2 × the single-worker run rate", ideal,
+            sw["sweep_process_s"], eff, "parallel efficiency ≥ 90 %", eff >= 0.9, unit="s")
+    dk = py.get("bench_dask", {})
+    if "dask_vs_pool_throughput" in dk:
+        share = dk["dask_vs_pool_throughput"]
+        add(f"{dk['runs']:,} runs of 20 s on a 2-worker Dask LocalCluster", "the process pool, 2 workers, same runs",
+            dk["pool_2_s"], dk["dask_local_2_s"], share, "≥ 90 % of its throughput", share >= 0.9, unit="s")
     return rows
 
 
-def _ratios_markdown(ratios: list[dict[str, Any]], before_bench: str | None) -> list[str]:
+def _ratios_markdown(ratios: list[dict[str, Any]], before_bench: str | None, cpu_name: str) -> list[str]:
     if not ratios:
         return []
-    show = lambda ns: "" if ns is None else (f"{ns / 1e6:.2f} ms" if ns > 1e6 else f"{ns:.1f} ns")  # noqa: E731
+
+    def show(value: float | None, unit: str) -> str:
+        if value is None:
+            return ""
+        if unit == "s":
+            return f"{value:.1f} s"
+        return f"{value / 1e6:.2f} ms" if value > 1e6 else f"{value:.1f} ns"
+
+    def ratio(r: dict[str, Any]) -> str:
+        return f"{r['ratio'] * 100:.0f} %" if "%" in r["target"] else f"{r['ratio']:.2f}×"
+
     lines = ["", "## Speed ratios (issue 13)", "",
-             "CPU-time medians of this run (the machine is shared: CPU time moves less than wall time with the load). "
+             f"CPU: {cpu_name}. Each figure and its floor are measured in this one run, side by side; C++ times are "
+             "CPU-time medians (the machine is shared: CPU time moves less than wall time with the load), the sweeps "
+             "wall time. Ratio: figure / floor for the law and the loop; before / after for the plant and the "
+             "experiment; efficiency or throughput share for the sweeps. "
              f"Before: {'`' + before_bench + '`' if before_bench else 'not run (--before-bench)'}.", "",
-             "| figure | floor | before | after | ratio | target | met |", "|---|---|---|---|---|---|---|"]
+             "| figure | floor | floor time | figure time | ratio | target | met |", "|---|---|---|---|---|---|---|"]
     for r in ratios:
-        lines.append(f"| {r['figure']} | {show(r['floor_ns'])} | {show(r['before_ns'])} | {show(r['after_ns'])} | "
-                     f"{r['ratio']:.2f}× | {r['target']} | {'yes' if r['met'] else '**no**'} |")
+        lines.append(f"| {r['figure']} | {r['floor']} | {show(r['floor_value'], r['unit'])} | {show(r['value'], r['unit'])} | "
+                     f"{ratio(r)} | {r['target']} | {'yes' if r['met'] else '**no**'} |")
     return lines
 
 
@@ -332,8 +370,8 @@ def main() -> int:
     before: dict[str, dict[str, float]] = {}
     if args.before_bench:
         before, _ = _cpp(Path(args.before_bench), args.quick, BEFORE_FILTER)
-    ratios = _ratios(cpp, before)
     py = {name: _python(name, args.quick) for name in PY_BENCHES}
+    ratios = _ratios(cpp, before, py)
     lcm: dict[str, Any] = {}
     if not args.skip_lcm:
         bin_dir = Path(args.lcm_bin_dir) if args.lcm_bin_dir else cpp_bench.parent.parent / "cpp" / "apps"
@@ -354,7 +392,7 @@ def main() -> int:
     if lcm:
         results["lcm"] = lcm
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
-    (out / "RESULTS.md").write_text(_markdown(machine, cpp, py, targets, cmd, lcm, _ratios_markdown(ratios, args.before_bench)), encoding="utf-8")
+    (out / "RESULTS.md").write_text(_markdown(machine, cpp, py, targets, cmd, lcm, _ratios_markdown(ratios, args.before_bench, machine.get('cpu', '?'))), encoding="utf-8")
     print(f"written {out / 'results.json'} and {out / 'RESULTS.md'}")
     for t in targets[:-1]:
         print(f"  {'met ' if t['met'] else 'MISS'} {t['figure']}: {t['measured']} (target {t['target']})")
