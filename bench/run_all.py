@@ -397,7 +397,8 @@ def main() -> int:
     for t in targets[:-1]:
         print(f"  {'met ' if t['met'] else 'MISS'} {t['figure']}: {t['measured']} (target {t['target']})")
     for r in ratios:
-        print(f"  {'met ' if r['met'] else 'MISS'} {r['figure']}: {r['ratio']:.2f}x (target {r['target']})")
+        shown = f"{r['ratio'] * 100:.0f} %" if "%" in r["target"] else f"{r['ratio']:.2f}x"
+        print(f"  {'met ' if r['met'] else 'MISS'} {r['figure']}: {shown} (target {r['target']})")
     return 0
 
 
