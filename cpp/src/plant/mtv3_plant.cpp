@@ -60,16 +60,27 @@ void validate(const GroundParams& g) {
   // mu_variation and patch_size are checked by the FrictionField constructor.
 }
 
-// Creep law of ground.hpp: F = −μN tanh(|s̃|) s̃/|s̃| with s̃ = (s_x/c_x, s_y/c_y).
-Eigen::Vector2d creep_force(const Eigen::Vector2d& slip, double max_force, double creep_x, double creep_y) {
+// Creep law of ground.hpp: F = −μN tanh(|s̃|) s̃/|s̃| with s̃ = (s_x/c_x, s_y/c_y), in two parts so
+// that derivative() issues the divisions and square roots of all three contacts before the first
+// exp (their latencies overlap instead of queueing behind each call).
+struct ScaledSlip {
+  Eigen::Vector2d scaled;  // s̃ [-]
+  double n;                // |s̃| [-]
+};
+
+ScaledSlip scaled_slip(const Eigen::Vector2d& slip, double creep_x, double creep_y) {
   const Eigen::Vector2d scaled(slip.x() / creep_x, slip.y() / creep_y);
-  const double n = scaled.norm();
+  return {scaled, scaled.norm()};
+}
+
+Eigen::Vector2d creep_force(const ScaledSlip& s, double max_force) {
+  const double n = s.n;
   // tanh(n)/n → 1 − n²/3 near 0; the series avoids 0/0 and is exact to double precision there.
   // Above it, tanh n = (1 − e^{−2n})/(1 + e^{−2n}): one exp, cheaper than std::tanh here.
-  if (n < 1e-4) return -max_force * (1.0 - n * n / 3.0) * scaled;
+  if (n < 1e-4) return -max_force * (1.0 - n * n / 3.0) * s.scaled;
   const double t = std::exp(-2.0 * n);
   const double gain = (1.0 - t) / ((1.0 + t) * n);
-  return -max_force * gain * scaled;
+  return -max_force * gain * s.scaled;
 }
 
 // Velocity, in the body frame, of the body point `arm` (body frame, from the CoM).
@@ -157,15 +168,14 @@ Mtv3Plant::State Mtv3Plant::derivative(const State& x, double c, double s) const
   const Eigen::Vector2d arm_s(p.support_x - p.com_offset, 0.0);
   const Eigen::Vector2d rim_l(r * x[kWheelL], 0.0);
   const Eigen::Vector2d rim_r(r * x[kWheelR], 0.0);
-  const Eigen::Vector2d f_l = creep_force(point_velocity(vel_body, w, arm_l) - rim_l,
-                                          max_force_[0],
-                                          ground_.creep_longitudinal, ground_.creep_lateral);
-  const Eigen::Vector2d f_r = creep_force(point_velocity(vel_body, w, arm_r) - rim_r,
-                                          max_force_[1],
-                                          ground_.creep_longitudinal, ground_.creep_lateral);
-  const Eigen::Vector2d f_s = creep_force(point_velocity(vel_body, w, arm_s),
-                                          max_force_[2],
-                                          ground_.support_creep, ground_.support_creep);
+  const ScaledSlip slip_l = scaled_slip(point_velocity(vel_body, w, arm_l) - rim_l, ground_.creep_longitudinal,
+                                        ground_.creep_lateral);
+  const ScaledSlip slip_r = scaled_slip(point_velocity(vel_body, w, arm_r) - rim_r, ground_.creep_longitudinal,
+                                        ground_.creep_lateral);
+  const ScaledSlip slip_s = scaled_slip(point_velocity(vel_body, w, arm_s), ground_.support_creep, ground_.support_creep);
+  const Eigen::Vector2d f_l = creep_force(slip_l, max_force_[0]);
+  const Eigen::Vector2d f_r = creep_force(slip_r, max_force_[1]);
+  const Eigen::Vector2d f_s = creep_force(slip_s, max_force_[2]);
   const Eigen::Vector2d f_body = f_l + f_r + f_s;
 
   State dx;
