@@ -74,8 +74,12 @@ def _machine(cpp_bench: Path) -> dict[str, Any]:
 
 
 def _cpp(cpp_bench: Path, quick: bool, bench_filter: str | None = None) -> tuple[dict[str, dict[str, float]], dict[str, Any]]:
+    # Repetitions in random order across benchmarks: a burst of load on the shared machine then
+    # spreads over a figure and its floor instead of hitting one of them (the law/floor ratio of a
+    # sequential run moved from 1.1× to 1.7× with the load).
     cmd = [str(cpp_bench), "--benchmark_format=json", f"--benchmark_repetitions={1 if quick else 7}",
-           "--benchmark_report_aggregates_only=true", f"--benchmark_min_time={0.05 if quick else 0.5}"]
+           "--benchmark_report_aggregates_only=true", f"--benchmark_min_time={0.05 if quick else 0.5}",
+           "--benchmark_enable_random_interleaving=true"]
     if bench_filter:
         cmd.append(f"--benchmark_filter={bench_filter}")
     data = json.loads(_run(cmd))
