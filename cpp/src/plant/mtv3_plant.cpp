@@ -60,16 +60,27 @@ void validate(const GroundParams& g) {
   // mu_variation and patch_size are checked by the FrictionField constructor.
 }
 
-// Creep law of ground.hpp: F = −μN tanh(|s̃|) s̃/|s̃| with s̃ = (s_x/c_x, s_y/c_y).
-Eigen::Vector2d creep_force(const Eigen::Vector2d& slip, double max_force, double creep_x, double creep_y) {
+// Creep law of ground.hpp: F = −μN tanh(|s̃|) s̃/|s̃| with s̃ = (s_x/c_x, s_y/c_y), in two parts so
+// that derivative() issues the divisions and square roots of all three contacts before the first
+// exp (their latencies overlap instead of queueing behind each call).
+struct ScaledSlip {
+  Eigen::Vector2d scaled;  // s̃ [-]
+  double n;                // |s̃| [-]
+};
+
+ScaledSlip scaled_slip(const Eigen::Vector2d& slip, double creep_x, double creep_y) {
   const Eigen::Vector2d scaled(slip.x() / creep_x, slip.y() / creep_y);
-  const double n = scaled.norm();
+  return {scaled, scaled.norm()};
+}
+
+Eigen::Vector2d creep_force(const ScaledSlip& s, double max_force) {
+  const double n = s.n;
   // tanh(n)/n → 1 − n²/3 near 0; the series avoids 0/0 and is exact to double precision there.
   // Above it, tanh n = (1 − e^{−2n})/(1 + e^{−2n}): one exp, cheaper than std::tanh here.
-  if (n < 1e-4) return -max_force * (1.0 - n * n / 3.0) * scaled;
+  if (n < 1e-4) return -max_force * (1.0 - n * n / 3.0) * s.scaled;
   const double t = std::exp(-2.0 * n);
   const double gain = (1.0 - t) / ((1.0 + t) * n);
-  return -max_force * gain * scaled;
+  return -max_force * gain * s.scaled;
 }
 
 // Velocity, in the body frame, of the body point `arm` (body frame, from the CoM).
@@ -144,10 +155,8 @@ void Mtv3Plant::set_wheel_command(double omega_left, double omega_right) {
   command_ = {omega_left, omega_right};
 }
 
-Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
+Mtv3Plant::State Mtv3Plant::derivative(const State& x, double c, double s) const {
   const Mtv3Params& p = params_;
-  const double c = std::cos(x[kTheta]);
-  const double s = std::sin(x[kTheta]);
   const double w = x[kYawRate];
   const double r = p.wheel_radius;
   const double half_b = p.track_width / 2.0;
@@ -159,15 +168,14 @@ Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
   const Eigen::Vector2d arm_s(p.support_x - p.com_offset, 0.0);
   const Eigen::Vector2d rim_l(r * x[kWheelL], 0.0);
   const Eigen::Vector2d rim_r(r * x[kWheelR], 0.0);
-  const Eigen::Vector2d f_l = creep_force(point_velocity(vel_body, w, arm_l) - rim_l,
-                                          contact_factor_[0] * ground_.mu * normal_[0],
-                                          ground_.creep_longitudinal, ground_.creep_lateral);
-  const Eigen::Vector2d f_r = creep_force(point_velocity(vel_body, w, arm_r) - rim_r,
-                                          contact_factor_[1] * ground_.mu * normal_[1],
-                                          ground_.creep_longitudinal, ground_.creep_lateral);
-  const Eigen::Vector2d f_s = creep_force(point_velocity(vel_body, w, arm_s),
-                                          contact_factor_[2] * ground_.support_mu * normal_[2],
-                                          ground_.support_creep, ground_.support_creep);
+  const ScaledSlip slip_l = scaled_slip(point_velocity(vel_body, w, arm_l) - rim_l, ground_.creep_longitudinal,
+                                        ground_.creep_lateral);
+  const ScaledSlip slip_r = scaled_slip(point_velocity(vel_body, w, arm_r) - rim_r, ground_.creep_longitudinal,
+                                        ground_.creep_lateral);
+  const ScaledSlip slip_s = scaled_slip(point_velocity(vel_body, w, arm_s), ground_.support_creep, ground_.support_creep);
+  const Eigen::Vector2d f_l = creep_force(slip_l, max_force_[0]);
+  const Eigen::Vector2d f_r = creep_force(slip_r, max_force_[1]);
+  const Eigen::Vector2d f_s = creep_force(slip_s, max_force_[2]);
   const Eigen::Vector2d f_body = f_l + f_r + f_s;
 
   State dx;
@@ -201,26 +209,37 @@ Mtv3Plant::State Mtv3Plant::derivative(const State& x) const {
   return dx;
 }
 
-void Mtv3Plant::update_contact_friction() {
+void Mtv3Plant::update_contact_friction(double c, double s) {
   if (field_.uniform()) {
     contact_factor_.setOnes();
-    return;
+  } else {
+    sample_contact_friction(c, s);
   }
+  // (factor × μ) × N, the order the creep law had it in.
+  max_force_[0] = contact_factor_[0] * ground_.mu * normal_[0];
+  max_force_[1] = contact_factor_[1] * ground_.mu * normal_[1];
+  max_force_[2] = contact_factor_[2] * ground_.support_mu * normal_[2];
+}
+
+void Mtv3Plant::sample_contact_friction(double c, double s) {
   const Mtv3Params& p = params_;
-  const double c = std::cos(state_[kTheta]);
-  const double s = std::sin(state_[kTheta]);
   const double half_b = p.track_width / 2.0;
   // Contact arms from the CoM (body frame): left wheel, right wheel, support.
   const Eigen::Vector2d arms[3] = {{-p.com_offset, half_b}, {-p.com_offset, -half_b}, {p.support_x - p.com_offset, 0.0}};
+  double x[3], y[3], factor[3];
   for (int i = 0; i < 3; ++i) {
-    contact_factor_[i] = field_.factor(state_[kComX] + c * arms[i].x() - s * arms[i].y(),
-                                       state_[kComY] + s * arms[i].x() + c * arms[i].y());
+    x[i] = state_[kComX] + c * arms[i].x() - s * arms[i].y();
+    y[i] = state_[kComY] + s * arms[i].x() + c * arms[i].y();
   }
+  field_.factors(x, y, factor);
+  contact_factor_ << factor[0], factor[1], factor[2];
 }
 
 void Mtv3Plant::rk4_step(double h) {
-  update_contact_friction();
-  const State k1 = derivative(state_);
+  const double c = std::cos(state_[kTheta]);
+  const double s = std::sin(state_[kTheta]);
+  update_contact_friction(c, s);
+  const State k1 = derivative(state_, c, s);
   const State k2 = derivative(state_ + 0.5 * h * k1);
   const State k3 = derivative(state_ + 0.5 * h * k2);
   const State k4 = derivative(state_ + h * k3);
