@@ -88,7 +88,10 @@ void bind_plant(py::module_& m) {
       .def("reset", &Mtv3Plant::reset, py::arg("q0"), py::arg("forward_speed") = 0.0,
            py::arg("yaw_rate") = 0.0)
       .def("set_wheel_command", &Mtv3Plant::set_wheel_command, py::arg("omega_left"),
-           py::arg("omega_right"))
+           py::arg("omega_right"),
+           "Sets the PI set-points [rad/s]; a non-finite one is refused (False; the previous command stays).")
+      .def_property_readonly("rejected_commands", &Mtv3Plant::rejected_commands,
+                             "non-finite set-points refused since construction")
       .def("set_drive_enabled", &Mtv3Plant::set_drive_enabled, py::arg("enabled"))
       .def("advance", &Mtv3Plant::advance, py::arg("duration"))
       .def("set_ground", &Mtv3Plant::set_ground, py::arg("ground"))

@@ -1618,8 +1618,10 @@ class Mtv3Plant:
         ...
     def set_ground(self, ground: GroundParams) -> None:
         ...
-    def set_wheel_command(self, omega_left: typing.SupportsFloat | typing.SupportsIndex, omega_right: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+    def set_wheel_command(self, omega_left: typing.SupportsFloat | typing.SupportsIndex, omega_right: typing.SupportsFloat | typing.SupportsIndex) -> bool:
+        """
+        Sets the PI set-points [rad/s]; a non-finite one is refused (False; the previous command stays).
+        """
     @property
     def ground(self) -> GroundParams:
         ...
@@ -1638,6 +1640,11 @@ class Mtv3Plant:
     @property
     def pose_rate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
+    @property
+    def rejected_commands(self) -> int:
+        """
+        non-finite set-points refused since construction
+        """
     @property
     def skid_slip(self) -> TrueSkidSlip:
         ...

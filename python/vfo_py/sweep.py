@@ -354,8 +354,11 @@ def _dask_client(*, scheduler: str | None, workers: int | None) -> Any:
         raise ValueError("a Dask backend needs the 'distributed' package (pip install 'vfo[dask]')") from err
     if scheduler is not None:
         return Client(scheduler)
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                           host="127.0.0.1")
+    # The scheduler serves HTTP (health, metrics) even without a dashboard, by default on
+    # 0.0.0.0:8787: an ephemeral loopback port instead (no clash with another cluster, nothing
+    # reachable from outside).
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                           dashboard_address="127.0.0.1:0", host="127.0.0.1")
     client = Client(cluster)
     client.close = _closing_cluster(client.close, cluster)  # type: ignore[method-assign]
     return client

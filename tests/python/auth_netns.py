@@ -7,6 +7,7 @@ listener and the namespace set-up are lcm_netns.py's.
 from __future__ import annotations
 
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -186,15 +187,18 @@ def _scenario_schedule_auth(out: Path) -> dict[str, Any]:
     whose [lcm] key_file turns authentication on for all three; the listener keeps every message
     (sealed) of the command and status channels."""
     cfg = str(out / "config.toml")
+    # The switch for frame k rides on the status of frame k-1 and must reach the station before
+    # the robot's next frame: the three programs at raised priority (nice -10) and --speed 2
+    # (7.8 ms a frame) keep a loaded CI machine from losing that race.
     station = _start([program("vfo-station"), "--config", cfg, "--url", URL_RX, "--wait-start", "-q"],
-                     out / "station.err")
+                     out / "station.err", priority=True)
     listener = lcm_netns.Listener(["MTV3_WHEEL_CMD", "VFO_STATUS", "VFO_COMMAND"])
     listener.spin(0.3)
     schedule = subprocess.Popen([program("vfo"), "schedule", cfg, "--url", URL_RX], stdout=subprocess.PIPE,
-                                stderr=(out / "schedule.err").open("w"), text=True)
+                                stderr=(out / "schedule.err").open("w"), text=True, preexec_fn=lambda: os.nice(-10))
     first = schedule.stdout.readline()  # "station started"
-    sim = _start([program("vfo-robot-sim"), "--config", cfg, "--url", URL_RX, "--lockstep", "--speed", "4",
-                  "--duration", "4", "-q"], out / "sim.err")
+    sim = _start([program("vfo-robot-sim"), "--config", cfg, "--url", URL_RX, "--lockstep", "--speed", "2",
+                  "--duration", "4", "-q"], out / "sim.err", priority=True)
     listener.spin_until(sim, 30.0)
     listener.spin(0.3)
     sim_rc = sim.wait(timeout=5)

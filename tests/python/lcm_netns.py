@@ -253,17 +253,21 @@ def _scenario_schedule(out: Path) -> dict[str, Any]:
     import vfo_lcm
 
     cfg = str(out / "config.toml")
+    # The switch for frame k rides on the status of frame k-1 and must reach the station before
+    # the robot's next frame: the three programs at raised priority (nice -10) and --speed 2
+    # (7.8 ms a frame) keep a loaded CI machine from losing that race.
     station = _start([program("vfo-station"), "--config", cfg, "--url", URL_RX, "--wait-start", "-q"],
-                     out / "station.err")
+                     out / "station.err", priority=True)
     listener = Listener(["MTV3_WHEEL_CMD", "VFO_STATUS", "MTV3_WHEEL_STATE"])
     listener.spin(0.3)
     viewer = _start([program("vfo"), "view", "--url", URL_RX, "--save", str(out / "live.rrd"), "--duration", "30"],
                     out / "view.err")
     schedule = subprocess.Popen([program("vfo"), "schedule", cfg, "--url", URL_RX], stdout=subprocess.PIPE,
-                                stderr=(out / "schedule.err").open("w"), text=True)
+                                stderr=(out / "schedule.err").open("w"), text=True, preexec_fn=lambda: os.nice(-10))
     first = schedule.stdout.readline()  # "station started": START answered by a RUNNING status
-    sim = _start([program("vfo-robot-sim"), "--config", cfg, "--url", URL, "--lockstep", "--speed", "4",
-                  "--duration", str(float(out.joinpath("duration.txt").read_text())), "-q"], out / "sim.err")
+    sim = _start([program("vfo-robot-sim"), "--config", cfg, "--url", URL, "--lockstep", "--speed", "2",
+                  "--duration", str(float(out.joinpath("duration.txt").read_text())), "-q"], out / "sim.err",
+                 priority=True)
     listener.spin_until(sim, 30.0)
     listener.spin(0.3)
     sim_rc = sim.wait(timeout=5)

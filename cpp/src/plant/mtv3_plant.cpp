@@ -151,8 +151,13 @@ void Mtv3Plant::reset(const Eigen::Vector3d& q0, double forward_speed, double ya
   time_ = 0.0;
 }
 
-void Mtv3Plant::set_wheel_command(double omega_left, double omega_right) {
+bool Mtv3Plant::set_wheel_command(double omega_left, double omega_right) noexcept {
+  if (!std::isfinite(omega_left) || !std::isfinite(omega_right)) {
+    ++rejected_commands_;
+    return false;
+  }
   command_ = {omega_left, omega_right};
+  return true;
 }
 
 Mtv3Plant::State Mtv3Plant::derivative(const State& x, double c, double s) const {

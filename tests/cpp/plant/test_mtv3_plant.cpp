@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -323,6 +324,28 @@ TEST(GroundPreset, UnknownNameThrowsNamingIt) {
   EXPECT_EQ(ground_preset("B").name, "B");
   EXPECT_LT(ground_preset("C").mu, ground_preset("A").mu);  // C is the most slippery
   EXPECT_EQ(ground_preset("adhesive").mu_variation, 0.0);   // the nominal model stays uniform
+}
+
+TEST(Mtv3Plant, NonFiniteSetPointIsRefusedCountedAndTheStateStaysFinite) {
+  // Issue 12: set_wheel_command(nan) made the pose NaN for good.
+  Mtv3Plant plant;
+  plant.reset(Eigen::Vector3d::Zero());
+  ASSERT_TRUE(plant.set_wheel_command(10.0, 12.0));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(plant.set_wheel_command(nan, 0.0));
+  EXPECT_FALSE(plant.set_wheel_command(0.0, -inf));
+  EXPECT_EQ(plant.rejected_commands(), 2);
+  EXPECT_TRUE(plant.wheel_command() == Eigen::Vector2d(10.0, 12.0));  // the previous command stays
+  // Same motion as a plant that never saw the bad set-points.
+  Mtv3Plant clean;
+  clean.reset(Eigen::Vector3d::Zero());
+  clean.set_wheel_command(10.0, 12.0);
+  plant.advance(0.5);
+  clean.advance(0.5);
+  EXPECT_TRUE(plant.state().allFinite());
+  EXPECT_TRUE(plant.state() == clean.state());
+  EXPECT_EQ(clean.rejected_commands(), 0);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 /// q = [θ, x, y] is that of P (the point of the kinematic model (1)); θ is continuous.
 
 #include <cmath>
+#include <cstdint>
 
 #include <Eigen/Core>
 
@@ -73,8 +74,12 @@ class Mtv3Plant {
   /// wheel speeds and each PI integrator to the torque that cancels the gearbox loss.
   void reset(const Eigen::Vector3d& q0, double forward_speed = 0.0, double yaw_rate = 0.0);
 
-  /// Sets the PI set-points [rad/s], held until the next call (zero-order hold).
-  void set_wheel_command(double omega_left, double omega_right);
+  /// Sets the PI set-points [rad/s], held until the next call (zero-order hold). A non-finite
+  /// set-point is refused: the previous command stays, the call is counted in
+  /// rejected_commands() and returns false (a NaN would otherwise poison the state for good).
+  bool set_wheel_command(double omega_left, double omega_right) noexcept;
+  /// Non-finite set-points refused since construction.
+  std::int64_t rejected_commands() const noexcept { return rejected_commands_; }
 
   /// Disables (false) or enables the motors; disabled motors give zero torque (coasting) and
   /// the PI integrators are frozen.
@@ -138,6 +143,7 @@ class Mtv3Plant {
   double step_ = 1e-3;                                // [s]
   State state_ = State::Zero();
   Eigen::Vector2d command_ = Eigen::Vector2d::Zero();  // [rad/s]
+  std::int64_t rejected_commands_ = 0;
   bool drive_enabled_ = true;
   double time_ = 0.0;  // [s]
 };
