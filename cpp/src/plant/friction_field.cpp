@@ -69,8 +69,15 @@ inline double field_cos(double a) noexcept {
 
 // Two builds of the sum over modes, chosen at load time: AVX (four lanes) where the CPU has it,
 // SSE2 otherwise. AVX without FMA performs the same IEEE operations per lane, and the sum over
-// terms stays sequential, so both give the same bits (tests/cpp/plant: FrictionField).
-__attribute__((target_clones("avx", "default")))
+// terms stays sequential, so both give the same bits (tests/cpp/plant: FrictionField). GCC only:
+// clang 14 leaves member functions with target_clones unresolved at link time (the fuzz build).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define VFO_AVX_CLONES __attribute__((target_clones("avx", "default")))
+#else
+#define VFO_AVX_CLONES
+#endif
+
+VFO_AVX_CLONES
 double FrictionField::shape(double x, double y) const noexcept {
   if (amplitude_ == 0.0) return 0.0;
   std::array<double, kModes> terms;
@@ -80,7 +87,7 @@ double FrictionField::shape(double x, double y) const noexcept {
   return std::sqrt(2.0 / kModes) * sum;
 }
 
-__attribute__((target_clones("avx", "default")))
+VFO_AVX_CLONES
 void FrictionField::factors(const double (&x)[3], const double (&y)[3], double (&out)[3]) const noexcept {
   if (amplitude_ == 0.0) {
     out[0] = out[1] = out[2] = 1.0;
