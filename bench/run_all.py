@@ -199,6 +199,8 @@ def _ratios_markdown(ratios: list[dict[str, Any]], before_bench: str | None, cpu
             return ""
         if unit == "s":
             return f"{value:.1f} s"
+        if unit == "us":
+            return f"{value:.1f} µs"
         return f"{value / 1e6:.2f} ms" if value > 1e6 else f"{value:.1f} ns"
 
     def ratio(r: dict[str, Any]) -> str:
@@ -340,8 +342,9 @@ def _lcm_rtt_ratios(bin_dir: Path, peer: Path, echo: Path, quick: bool) -> tuple
         for q in ("p50", "p99"):
             a, f = res[station][f"{q}_s"], res[floor][f"{q}_s"]
             rows.append({"figure": f"LCM round trip frame → command (vfo_lcm_peer at {res['rate_hz']:g} Hz), {q}: "
-                                   f"vfo-station {label} (bare LCM echo, same URL and sizes)",
-                         "floor_ns": 1e9 * f, "before_ns": None, "after_ns": 1e9 * a, "ratio": a / f,
+                                   f"vfo-station {label}",
+                         "floor": "a bare LCM echo peer (bench/lcm/vfo_lcm_echo.cpp), same URL, sizes and priority",
+                         "floor_value": 1e6 * f, "value": 1e6 * a, "unit": "us", "ratio": a / f,
                          "target": "≤ 1.2×" if q == "p50" else "—", "met": a / f <= 1.2 if q == "p50" else True})
     return rows, res
 
