@@ -70,6 +70,8 @@ def test_station_refuses_bad_channel_and_guard_in_the_toml(tmp_path: Path) -> No
         # A negative seed or start utime used to mean "the default" without a word.
         (["--seed", "-5"], None, ["--seed", "-5"]),
         (["--start-utime", "-5"], None, ["--start-utime", "-5"]),
+        (["--initial-offset", "nan", "nan", "nan"], None, ["initial_offset[0]", "finite", "nan"]),
+        (["--blackout", "a:b"], None, ["--blackout", "START:DURATION", "a:b"]),
         (["--duration", "1e300"], None, ["RobotSimParams.duration"]),
         (["--latency-report", "no-such-dir/rt.json"], None, ["latency_report", "cannot write"]),
     ],
