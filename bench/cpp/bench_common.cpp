@@ -3,7 +3,9 @@
 #include <map>
 #include <string>
 
+#include "vfo/loop/tracking_loop.hpp"
 #include "vfo/sim/closed_loop.hpp"
+#include "vfo/trajectory/trajectory.hpp"
 
 namespace vfo::bench {
 
@@ -40,6 +42,32 @@ const std::vector<Frame>& paper_frames(const char* ground) {
   FrameRecorder recorder(frames);
   sim.run(&recorder);
   return frames;
+}
+
+std::vector<char> paper_compensation() {
+  const auto& frames = paper_frames();
+  std::vector<char> comp(frames.size());
+  for (std::size_t k = 0; k < frames.size(); ++k) comp[k] = compensation_at(paper_config().experiment.schedule, frames[k].t);
+  return comp;
+}
+
+void run_tracking_loop(benchmark::State& state, const TrackingLoopParams& params,
+                       const std::vector<char>& compensation) {
+  const auto& frames = paper_frames();
+  TrackingLoop loop(make_trajectory(paper_config().trajectory), params);
+  loop.set_reference_start(-paper_config().experiment.schedule.warmup);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Frame& f = frames[i];
+    loop.set_compensation(compensation[i] != 0);
+    const TrackingStatus& s = loop.step(f.t, f.theta, f.x, f.y);
+    benchmark::DoNotOptimize(s.command.omega_left);
+    if (++i == frames.size()) {
+      i = 0;
+      loop.reset();  // once per 5,760 steps
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
 }
 
 }  // namespace vfo::bench

@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include <benchmark/benchmark.h>
+
 #include "vfo/config/experiment_config.hpp"
 #include "vfo/sim/experiment.hpp"
 
@@ -21,5 +23,13 @@ const std::vector<Frame>& paper_frames(const char* ground = "A");
 
 /// The paper's configuration (configs/paper.toml defaults).
 const ExperimentConfig& paper_config();
+
+/// The Table 1 compensator state of each of paper_frames() (1: ON).
+std::vector<char> paper_compensation();
+
+/// The benchmark loop of a TrackingLoop step with `params` on paper_frames(), the compensator
+/// switched per `compensation` (one entry a frame); reset once per pass over the frames.
+void run_tracking_loop(benchmark::State& state, const TrackingLoopParams& params,
+                       const std::vector<char>& compensation);
 
 }  // namespace vfo::bench

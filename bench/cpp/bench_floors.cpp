@@ -479,8 +479,7 @@ TrackingLoopParams observer_loop_params() {
 const std::vector<char>& compensation_schedule() {
   static const std::vector<char> comp = [] {
     const auto& frames = paper_frames();
-    std::vector<char> c(frames.size());
-    for (std::size_t k = 0; k < frames.size(); ++k) c[k] = compensation_at(paper_config().experiment.schedule, frames[k].t);
+    std::vector<char> c = paper_compensation();
     // The floor against the loop over every frame: the commands must agree, else the floor is wrong.
     const TrackingLoopParams p = observer_loop_params();
     TrackingLoop loop(make_trajectory(paper_config().trajectory), p);
@@ -507,22 +506,7 @@ const std::vector<char>& compensation_schedule() {
 
 // BM_TrackingLoop_step (bench_loop.cpp) with the observer: the figure the floor is set against.
 void BM_TrackingLoop_observer(benchmark::State& state) {
-  const auto& frames = paper_frames();
-  const auto& comp = compensation_schedule();
-  TrackingLoop loop(make_trajectory(paper_config().trajectory), observer_loop_params());
-  loop.set_reference_start(-paper_config().experiment.schedule.warmup);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Frame& f = frames[i];
-    loop.set_compensation(comp[i] != 0);
-    const TrackingStatus& s = loop.step(f.t, f.theta, f.x, f.y);
-    benchmark::DoNotOptimize(s.command.omega_left);
-    if (++i == frames.size()) {
-      i = 0;
-      loop.reset();
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
+  run_tracking_loop(state, observer_loop_params(), compensation_schedule());
 }
 BENCHMARK(BM_TrackingLoop_observer);
 

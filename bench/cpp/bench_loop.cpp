@@ -9,25 +9,10 @@ namespace vfo::bench {
 namespace {
 
 void BM_TrackingLoop_step(benchmark::State& state) {
-  const auto& frames = paper_frames();
-  const ExperimentConfig& cfg = paper_config();
-  TrackingLoop loop(make_trajectory(cfg.trajectory), cfg.experiment.loop);
-  loop.set_reference_start(-cfg.experiment.schedule.warmup);
-  std::vector<char> comp(frames.size());
-  for (std::size_t k = 0; k < frames.size(); ++k) comp[k] = compensation_at(cfg.experiment.schedule, frames[k].t);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Frame& f = frames[i];
-    loop.set_compensation(comp[i] != 0);
-    const TrackingStatus& s = loop.step(f.t, f.theta, f.x, f.y);
-    benchmark::DoNotOptimize(s.command.omega_left);
-    if (++i == frames.size()) {
-      i = 0;
-      loop.reset();  // once per 5,760 steps
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
+  static const std::vector<char> comp = paper_compensation();
+  run_tracking_loop(state, paper_config().experiment.loop, comp);
 }
+
 BENCHMARK(BM_TrackingLoop_step);
 
 }  // namespace
