@@ -23,6 +23,10 @@ void plant_step(benchmark::State& state, const char* ground, double mu_variation
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["substeps"] = 1e-3 / plant.integration_step();
+  // Friction-grid cells filled per step (the grid's work beyond interpolation; ≈ 0 once the
+  // robot re-drives its circle).
+  state.counters["grid_cell_fills_per_step"] =
+      static_cast<double>(plant.friction_field().grid_cells_filled()) / static_cast<double>(state.iterations());
 }
 
 BENCHMARK_CAPTURE(plant_step, A, "A", -1.0)->Name("BM_Mtv3Plant_advance_1ms/A");

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <sys/mman.h>
+
+#include "../util/target_clones.hpp"
 #include "vfo/util/validate.hpp"
 
 namespace vfo {
@@ -41,6 +44,57 @@ FrictionField::FrictionField(double mu_variation, double patch_size, std::uint64
     ky_[i] = radius * std::sin(direction);
     phase_[i] = kTwoPi * uniform01(state);
   }
+  if (amplitude_ > 0.0) {
+    const double step = patch_size / kGridPerPatch;
+    // Nodes up to ±4 m from the origin where the patches are large enough, never more than
+    // kGridMaxHalf per side; a larger or tiny-patch workspace uses the exact sum outside.
+    const double half = std::min(static_cast<double>(kGridMaxHalf), std::ceil(4.0 / step));  // cells
+    grid_.reserve(step, static_cast<int>(half));
+  }
+}
+
+FrictionField::Mapping::Mapping(std::size_t size) {
+  void* p = ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (p != MAP_FAILED) {
+    data = p;
+    bytes = size;
+  }
+}
+
+FrictionField::Mapping& FrictionField::Mapping::operator=(Mapping&& other) noexcept {
+  if (this != &other) {
+    if (data != nullptr) ::munmap(data, bytes);
+    data = other.data;
+    bytes = other.bytes;
+    other.data = nullptr;
+    other.bytes = 0;
+  }
+  return *this;
+}
+
+FrictionField::Mapping::~Mapping() {
+  if (data != nullptr) ::munmap(data, bytes);
+}
+
+void FrictionField::Grid::reserve(double grid_step, int half_cells) {
+  step = grid_step;
+  inv_step = grid_step > 0.0 ? 1.0 / grid_step : 0.0;
+  half = half_cells;
+  side = 2 * half_cells;
+  filled = 0;
+  memory = Mapping();
+  cells = nullptr;
+  ready = nullptr;
+  if (half_cells <= 0) return;
+  const std::size_t count = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+  memory = Mapping(count * (sizeof(Cell) + 1));
+  if (memory.data == nullptr) {  // no address space: sampled_factors() uses the exact sum
+    half = 0;
+    side = 0;
+    return;
+  }
+  cells = static_cast<Cell*>(memory.data);
+  ready = reinterpret_cast<unsigned char*>(cells + count);
 }
 
 namespace {
@@ -67,16 +121,6 @@ inline double field_cos(double a) noexcept {
 
 }  // namespace
 
-// Two builds of the sum over modes, chosen at load time: AVX (four lanes) where the CPU has it,
-// SSE2 otherwise. AVX without FMA performs the same IEEE operations per lane, and the sum over
-// terms stays sequential, so both give the same bits (tests/cpp/plant: FrictionField). GCC only:
-// clang 14 leaves member functions with target_clones unresolved at link time (the fuzz build).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define VFO_AVX_CLONES __attribute__((target_clones("avx", "default")))
-#else
-#define VFO_AVX_CLONES
-#endif
-
 VFO_AVX_CLONES
 double FrictionField::shape(double x, double y) const noexcept {
   if (amplitude_ == 0.0) return 0.0;
@@ -102,6 +146,111 @@ void FrictionField::factors(const double (&x)[3], const double (&y)[3], double (
     for (int p = 0; p < 3; ++p) sum[p] += terms[p][i];
   }
   for (int p = 0; p < 3; ++p) out[p] = std::max(1.0 + amplitude_ * (std::sqrt(2.0 / kModes) * sum[p]), kMinFactor);
+}
+
+// (sin a = cos(a − π/2) through the same polynomial as shape().)
+void FrictionField::node_values(int i, int j, double (&out)[4]) const noexcept {
+  constexpr double kHalfPi = 1.5707963267948966;
+  const double x = (i - grid_.half) * grid_.step;
+  const double y = (j - grid_.half) * grid_.step;
+  std::array<double, kModes> cosines, sines;
+  for (int m = 0; m < kModes; ++m) {
+    const double a = kx_[m] * x + ky_[m] * y + phase_[m];
+    cosines[m] = field_cos(a);
+    sines[m] = field_cos(a - kHalfPi);
+  }
+  double f = 0.0, fx = 0.0, fy = 0.0, fxy = 0.0;
+  for (int m = 0; m < kModes; ++m) {
+    f += cosines[m];
+    fx -= kx_[m] * sines[m];
+    fy -= ky_[m] * sines[m];
+    fxy -= kx_[m] * ky_[m] * cosines[m];
+  }
+  const double norm = std::sqrt(2.0 / kModes);
+  const double h = grid_.step;
+  out[0] = norm * f;
+  out[1] = norm * fx * h;
+  out[2] = norm * fy * h;
+  out[3] = norm * fxy * h * h;
+}
+
+// The bicubic Hermite polynomial of the cell from its four corner nodes: C = A G Aᵀ with the
+// 1-D Hermite matrix A (monomial coefficients of [p0, p1, p0', p1']) and G the corners' values
+// and step-scaled derivatives (rows u: p0, p1, p0', p1'; columns v likewise). Out of line: it
+// runs once per cell.
+__attribute__((noinline)) void FrictionField::fill_cell(std::size_t k, int i, int j) noexcept {
+  double n[2][2][4];  // [u node][v node][f, f_u, f_v, f_uv]
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) node_values(i + a, j + b, n[a][b]);
+  }
+  double g[4][4];
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) {
+      g[a][b] = n[a][b][0];
+      g[a][b + 2] = n[a][b][2];
+      g[a + 2][b] = n[a][b][1];
+      g[a + 2][b + 2] = n[a][b][3];
+    }
+  }
+  static constexpr double kA[4][4] = {{1, 0, 0, 0}, {0, 0, 1, 0}, {-3, 3, -2, -1}, {2, -2, 1, 1}};
+  double ag[4][4];
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      double sum = 0.0;
+      for (int m = 0; m < 4; ++m) sum += kA[r][m] * g[m][c];
+      ag[r][c] = sum;
+    }
+  }
+  Cell& cell = grid_.cells[k];
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      double sum = 0.0;
+      for (int m = 0; m < 4; ++m) sum += ag[r][m] * kA[c][m];
+      cell.c[r][c] = sum;
+    }
+  }
+  grid_.ready[k] = 1;
+  ++grid_.filled;
+}
+
+VFO_AVX_CLONES
+void FrictionField::sampled_factors(const double (&x)[3], const double (&y)[3], double (&out)[3]) noexcept {
+  if (amplitude_ == 0.0) {
+    out[0] = out[1] = out[2] = 1.0;
+    return;
+  }
+  double gx[3], gy[3];
+  bool inside = grid_.cells != nullptr;
+  for (int p = 0; p < 3; ++p) {
+    gx[p] = x[p] * grid_.inv_step + grid_.half;
+    gy[p] = y[p] * grid_.inv_step + grid_.half;
+    inside = inside && gx[p] >= 0.0 && gy[p] >= 0.0 && gx[p] < grid_.side && gy[p] < grid_.side;
+  }
+  if (!inside) {  // off the grid (or not finite, or no grid): the exact sums
+    factors(x, y, out);
+    return;
+  }
+  for (int p = 0; p < 3; ++p) {
+    const int i = static_cast<int>(gx[p]);
+    const int j = static_cast<int>(gy[p]);
+    const double u = gx[p] - i;
+    const double v = gy[p] - j;
+    const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(grid_.side) + static_cast<std::size_t>(i);
+    if (!grid_.ready[k]) fill_cell(k, i, j);
+    const Cell& cell = grid_.cells[k];
+    // q_b = Σ_a c[a][b] u^a (four lanes b), then f = Σ_b q_b v^b.
+    double q[4];
+    for (int b = 0; b < 4; ++b) q[b] = cell.c[0][b] + u * (cell.c[1][b] + u * (cell.c[2][b] + u * cell.c[3][b]));
+    const double f = q[0] + v * (q[1] + v * (q[2] + v * q[3]));
+    out[p] = std::max(1.0 + amplitude_ * f, kMinFactor);
+  }
+}
+
+double FrictionField::sampled_factor(double x, double y) noexcept {
+  const double xs[3] = {x, x, x}, ys[3] = {y, y, y};
+  double out[3];
+  sampled_factors(xs, ys, out);
+  return out[0];
 }
 
 double FrictionField::factor(double x, double y) const noexcept {

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "../util/target_clones.hpp"
 #include "vfo/math/angles.hpp"
 #include "vfo/util/validate.hpp"
 
@@ -60,36 +61,21 @@ void validate(const GroundParams& g) {
   // mu_variation and patch_size are checked by the FrictionField constructor.
 }
 
-// Creep law of ground.hpp: F = −μN tanh(|s̃|) s̃/|s̃| with s̃ = (s_x/c_x, s_y/c_y), in two parts so
-// that derivative() issues the divisions and square roots of all three contacts before the first
-// exp (their latencies overlap instead of queueing behind each call).
-struct ScaledSlip {
-  Eigen::Vector2d scaled;  // s̃ [-]
-  double n;                // |s̃| [-]
-};
-
-ScaledSlip scaled_slip(const Eigen::Vector2d& slip, double creep_x, double creep_y) {
-  const Eigen::Vector2d scaled(slip.x() / creep_x, slip.y() / creep_y);
-  return {scaled, scaled.norm()};
+// cos and sin of θ + δ from c = cos θ, s = sin θ for a stage's small angle step δ = (h/2) θ̇ or
+// h θ̇: the series of cos δ and sin δ to δ⁸ and δ⁷ (remainders < 3e-20 and 6e-18 for |δ| ≤ 0.05,
+// below the rounding of the result), the libm calls beyond that.
+inline void rotate_small(double c, double s, double theta, double delta, double& c_out, double& s_out) noexcept {
+  if (!(std::fabs(delta) <= 0.05)) {
+    c_out = std::cos(theta + delta);
+    s_out = std::sin(theta + delta);
+    return;
+  }
+  const double d2 = delta * delta;
+  const double cd = 1.0 - d2 * (1.0 / 2 - d2 * (1.0 / 24 - d2 * (1.0 / 720 - d2 * (1.0 / 40320))));
+  const double sd = delta * (1.0 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040))));
+  c_out = c * cd - s * sd;
+  s_out = s * cd + c * sd;
 }
-
-Eigen::Vector2d creep_force(const ScaledSlip& s, double max_force) {
-  const double n = s.n;
-  // tanh(n)/n → 1 − n²/3 near 0; the series avoids 0/0 and is exact to double precision there.
-  // Above it, tanh n = (1 − e^{−2n})/(1 + e^{−2n}): one exp, cheaper than std::tanh here.
-  if (n < 1e-4) return -max_force * (1.0 - n * n / 3.0) * s.scaled;
-  const double t = std::exp(-2.0 * n);
-  const double gain = (1.0 - t) / ((1.0 + t) * n);
-  return -max_force * gain * s.scaled;
-}
-
-// Velocity, in the body frame, of the body point `arm` (body frame, from the CoM).
-Eigen::Vector2d point_velocity(const Eigen::Vector2d& com_velocity_body, double yaw_rate,
-                               const Eigen::Vector2d& arm) {
-  return {com_velocity_body.x() - yaw_rate * arm.y(), com_velocity_body.y() + yaw_rate * arm.x()};
-}
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& f) { return a.x() * f.y() - a.y() * f.x(); }
 
 }  // namespace
 
@@ -106,6 +92,19 @@ void Mtv3Plant::set_ground(const GroundParams& ground) {
   validate(ground);
   field_ = FrictionField(ground.mu_variation, ground.patch_size, ground.field_seed);
   ground_ = ground;
+  {
+    const Mtv3Params& p = params_;
+    const double half_b = p.track_width / 2.0;
+    coef_ = Coefficients{{-p.com_offset, -p.com_offset, p.support_x - p.com_offset},
+                         {half_b, -half_b, 0.0},
+                         {1.0 / ground.creep_longitudinal, 1.0 / ground.creep_longitudinal, 1.0 / ground.support_creep},
+                         {1.0 / ground.creep_lateral, 1.0 / ground.creep_lateral, 1.0 / ground.support_creep},
+                         1.0 / p.mass,
+                         1.0 / p.yaw_inertia,
+                         1.0 / p.wheel_inertia,
+                         1.0 / p.motor_time_constant,
+                         1.0 / p.free_speed};
+  }
   // Upper bound on the fastest eigenvalue: the trace of (contact stiffness × mobility of each
   // contact direction) plus the drive-loop rates, with the creep slope μN/v_creep at zero slip.
   const Mtv3Params& p = params_;
@@ -160,55 +159,71 @@ bool Mtv3Plant::set_wheel_command(double omega_left, double omega_right) noexcep
   return true;
 }
 
-Mtv3Plant::State Mtv3Plant::derivative(const State& x, double c, double s) const {
+VFO_INLINE_INTO_CLONES Mtv3Plant::State Mtv3Plant::derivative(const State& x, double c, double s) const {
   const Mtv3Params& p = params_;
+  const Coefficients& k = coef_;
   const double w = x[kYawRate];
   const double r = p.wheel_radius;
-  const double half_b = p.track_width / 2.0;
-  const Eigen::Vector2d vel_body(c * x[kVelX] + s * x[kVelY], -s * x[kVelX] + c * x[kVelY]);
+  const double vel_x = c * x[kVelX] + s * x[kVelY];  // CoM velocity, body frame
+  const double vel_y = -s * x[kVelX] + c * x[kVelY];
 
-  // Arms from the CoM (body frame) of the left wheel, right wheel and support contacts.
-  const Eigen::Vector2d arm_l(-p.com_offset, half_b);
-  const Eigen::Vector2d arm_r(-p.com_offset, -half_b);
-  const Eigen::Vector2d arm_s(p.support_x - p.com_offset, 0.0);
-  const Eigen::Vector2d rim_l(r * x[kWheelL], 0.0);
-  const Eigen::Vector2d rim_r(r * x[kWheelR], 0.0);
-  const ScaledSlip slip_l = scaled_slip(point_velocity(vel_body, w, arm_l) - rim_l, ground_.creep_longitudinal,
-                                        ground_.creep_lateral);
-  const ScaledSlip slip_r = scaled_slip(point_velocity(vel_body, w, arm_r) - rim_r, ground_.creep_longitudinal,
-                                        ground_.creep_lateral);
-  const ScaledSlip slip_s = scaled_slip(point_velocity(vel_body, w, arm_s), ground_.support_creep, ground_.support_creep);
-  const Eigen::Vector2d f_l = creep_force(slip_l, max_force_[0]);
-  const Eigen::Vector2d f_r = creep_force(slip_r, max_force_[1]);
-  const Eigen::Vector2d f_s = creep_force(slip_s, max_force_[2]);
-  const Eigen::Vector2d f_body = f_l + f_r + f_s;
+  // Creep law of ground.hpp at the left wheel, right wheel and support contacts:
+  // F = −μN tanh(|s̃|) s̃/|s̃|, s̃ = (s_x/c_x, s_y/c_y), s the contact's slip velocity (body frame,
+  // the wheel rims' speed taken off), all three side by side so that their divisions, square
+  // roots and exps overlap.
+  const double rim[3] = {r * x[kWheelL], r * x[kWheelR], 0.0};
+  double sx[3], sy[3], n[3], gain[3];
+  for (int i = 0; i < 3; ++i) {
+    sx[i] = (vel_x - w * k.arm_y[i] - rim[i]) * k.inv_creep_x[i];
+    sy[i] = (vel_y + w * k.arm_x[i]) * k.inv_creep_y[i];
+    n[i] = std::sqrt(sx[i] * sx[i] + sy[i] * sy[i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    // tanh(n)/n → 1 − n²/3 near 0; the series avoids 0/0 and is exact to double precision there.
+    // Above it, tanh n = (1 − e^{−2n})/(1 + e^{−2n}): one exp, cheaper than std::tanh here. Both
+    // are computed and one selected.
+    const double t = std::exp(-2.0 * n[i]);
+    const double series = 1.0 - n[i] * n[i] * (1.0 / 3.0);
+    const double exact = (1.0 - t) / ((1.0 + t) * std::max(n[i], 1e-300));
+    gain[i] = -max_force_[i] * (n[i] < 1e-4 ? series : exact);
+  }
+  double fx[3], fy[3];
+  for (int i = 0; i < 3; ++i) {
+    fx[i] = gain[i] * sx[i];
+    fy[i] = gain[i] * sy[i];
+  }
+  const double f_body_x = fx[0] + fx[1] + fx[2];
+  const double f_body_y = fy[0] + fy[1] + fy[2];
+  double moment = 0.0;  // about the CoM: arm × F
+  for (int i = 0; i < 3; ++i) moment += k.arm_x[i] * fy[i] - k.arm_y[i] * fx[i];
 
   State dx;
   dx[kTheta] = w;
   dx[kComX] = x[kVelX];
   dx[kComY] = x[kVelY];
-  dx[kVelX] = (c * f_body.x() - s * f_body.y()) / p.mass;
-  dx[kVelY] = (s * f_body.x() + c * f_body.y()) / p.mass;
-  dx[kYawRate] = (cross(arm_l, f_l) + cross(arm_r, f_r) + cross(arm_s, f_s)) / p.yaw_inertia;
+  dx[kVelX] = (c * f_body_x - s * f_body_y) * k.inv_mass;
+  dx[kVelY] = (s * f_body_x + c * f_body_y) * k.inv_mass;
+  dx[kYawRate] = moment * k.inv_yaw_inertia;
 
-  const double ground_torque[2] = {-r * f_l.x(), -r * f_r.x()};
   for (int i = 0; i < 2; ++i) {
     const double speed = x[kWheelL + i];
     const double torque = x[kTorqueL + i];
-    dx[kWheelL + i] = (torque + ground_torque[i] - p.wheel_damping * speed) / p.wheel_inertia;
+    const double ground_torque = -r * fx[i];
+    dx[kWheelL + i] = (torque + ground_torque - p.wheel_damping * speed) * k.inv_wheel_inertia;
     if (!drive_enabled_) {
-      dx[kTorqueL + i] = -torque / p.motor_time_constant;
+      dx[kTorqueL + i] = -torque * k.inv_motor_time_constant;
       dx[kIntegralL + i] = 0.0;
       continue;
     }
     // DC-motor envelope at full voltage: back-EMF shrinks the driving torque linearly to zero
     // at free_speed; the current limit caps both directions at stall_torque.
-    const double upper = std::clamp(p.stall_torque * (1.0 - speed / p.free_speed), -p.stall_torque, p.stall_torque);
-    const double lower = std::clamp(-p.stall_torque * (1.0 + speed / p.free_speed), -p.stall_torque, p.stall_torque);
+    const double back_emf = speed * k.inv_free_speed;
+    const double upper = std::clamp(p.stall_torque * (1.0 - back_emf), -p.stall_torque, p.stall_torque);
+    const double lower = std::clamp(-p.stall_torque * (1.0 + back_emf), -p.stall_torque, p.stall_torque);
     const double error = command_[i] - speed;
     const double demand = p.pi_kp * error + x[kIntegralL + i];
     const double applied = std::clamp(demand, lower, upper);
-    dx[kTorqueL + i] = (applied - torque) / p.motor_time_constant;
+    dx[kTorqueL + i] = (applied - torque) * k.inv_motor_time_constant;
     dx[kIntegralL + i] = p.pi_ki * error + p.pi_antiwindup * (applied - demand);
   }
   return dx;
@@ -227,30 +242,34 @@ void Mtv3Plant::update_contact_friction(double c, double s) {
 }
 
 void Mtv3Plant::sample_contact_friction(double c, double s) {
-  const Mtv3Params& p = params_;
-  const double half_b = p.track_width / 2.0;
-  // Contact arms from the CoM (body frame): left wheel, right wheel, support.
-  const Eigen::Vector2d arms[3] = {{-p.com_offset, half_b}, {-p.com_offset, -half_b}, {p.support_x - p.com_offset, 0.0}};
+  const Coefficients& k = coef_;
   double x[3], y[3], factor[3];
   for (int i = 0; i < 3; ++i) {
-    x[i] = state_[kComX] + c * arms[i].x() - s * arms[i].y();
-    y[i] = state_[kComY] + s * arms[i].x() + c * arms[i].y();
+    x[i] = state_[kComX] + c * k.arm_x[i] - s * k.arm_y[i];
+    y[i] = state_[kComY] + s * k.arm_x[i] + c * k.arm_y[i];
   }
-  field_.factors(x, y, factor);
+  field_.sampled_factors(x, y, factor);
   contact_factor_ << factor[0], factor[1], factor[2];
 }
 
+VFO_AVX_CLONES
 void Mtv3Plant::rk4_step(double h) {
-  const double c = std::cos(state_[kTheta]);
-  const double s = std::sin(state_[kTheta]);
+  // One sincos per step: the later stages' headings are the first's rotated by their small
+  // angle steps (rotate_small).
+  const double theta = state_[kTheta];
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
   update_contact_friction(c, s);
+  double c2, s2, c3, s3, c4, s4;
   const State k1 = derivative(state_, c, s);
-  const State k2 = derivative(state_ + 0.5 * h * k1);
-  const State k3 = derivative(state_ + 0.5 * h * k2);
-  const State k4 = derivative(state_ + h * k3);
+  rotate_small(c, s, theta, 0.5 * h * k1[kTheta], c2, s2);
+  const State k2 = derivative(state_ + 0.5 * h * k1, c2, s2);
+  rotate_small(c, s, theta, 0.5 * h * k2[kTheta], c3, s3);
+  const State k3 = derivative(state_ + 0.5 * h * k2, c3, s3);
+  rotate_small(c, s, theta, h * k3[kTheta], c4, s4);
+  const State k4 = derivative(state_ + h * k3, c4, s4);
   state_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
-
 void Mtv3Plant::advance(double duration) {
   if (!(duration > 0.0) || !std::isfinite(duration)) return;
   // The small tolerance absorbs rounding of durations that are whole multiples of the step.

@@ -28,8 +28,19 @@
 ///
 /// The floor kMinFactor keeps μ > 0 for any amplitude: μ never drops below 10 % of μ0 (with
 /// a = 0.25 that is a 3.6σ dip, hit on a few 1e-4 of the area).
+///
+/// The plant samples the field through sampled_factors(): bicubic Hermite interpolation on a
+/// square grid of step h = patch_size / kGridPerPatch whose nodes hold f and its exact
+/// derivatives f_x h, f_y h, f_xy h². The nodes are filled the first time a contact comes near
+/// them (the robot re-drives the same ground, so after the first pass a sample costs a few
+/// dozen flops instead of kModes cosines) and each node's value depends on its index only, so a
+/// run is the same bit for bit whatever the order of the visits and whether the grid was warm.
+/// Error: with exact node derivatives the tensor Hermite error is ≲ (h⁴/384) Σ(k_x⁴ + k_y⁴) ·
+/// sqrt(2/N); the largest mode has |k| h ≈ 0.35 at h = patch_size/16, and the measured error is
+/// below 4e-6 of the unit field (test_friction_field.cpp), i.e. ≲ 1e-6 in μ/μ0 on A–C.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace vfo {
@@ -59,16 +70,79 @@ class FrictionField {
   /// sums over modes interleave instead of waiting on each other).
   void factors(const double (&x)[3], const double (&y)[3], double (&out)[3]) const noexcept;
 
+  /// factors() at the three points from the interpolation grid (see the file comment), filling
+  /// the grid cells it needs on first use. Outside the grid (|x|, |y| beyond grid_half_width(),
+  /// or not finite) the exact factors(). Allocates nothing (the grid is reserved at
+  /// construction, its pages are mapped as the robot reaches them) and throws nothing.
+  void sampled_factors(const double (&x)[3], const double (&y)[3], double (&out)[3]) noexcept;
+  /// sampled_factors() at one point.
+  double sampled_factor(double x, double y) noexcept;
+
   double mu_variation() const noexcept { return amplitude_; }
   bool uniform() const noexcept { return amplitude_ == 0.0; }
+  /// Step h of the interpolation grid [m] (0 on a uniform ground).
+  double grid_step() const noexcept { return grid_.step; }
+  /// The grid covers the square [−w, w]² around the origin, w = this [m].
+  double grid_half_width() const noexcept { return grid_.half * grid_.step; }
+  /// Grid cells filled so far (the work done in sampled_factors() beyond interpolation).
+  std::int64_t grid_cells_filled() const noexcept { return grid_.filled; }
+
+  static constexpr int kGridPerPatch = 16;  ///< grid steps per patch_size
+  static constexpr int kGridMaxHalf = 512;  ///< at most 2·512 cells per side (≈ 135 MB of address space, mapped on use)
 
  private:
+  // The bicubic polynomial of one grid cell: f = Σ_ab c[a][b] u^a v^b, (u, v) ∈ [0, 1]² the
+  // position in the cell in steps.
+  struct Cell {
+    double c[4][4];
+  };
+  // Anonymous private mapping of `bytes` zero bytes: the kernel maps a page the first time it is
+  // touched, so a large grid costs only the pages the robot reaches (calloc may memset it).
+  struct Mapping {
+    Mapping() = default;
+    explicit Mapping(std::size_t bytes);
+    Mapping(const Mapping&) = delete;
+    Mapping& operator=(const Mapping&) = delete;
+    Mapping(Mapping&& other) noexcept : data(other.data), bytes(other.bytes) { other.data = nullptr; other.bytes = 0; }
+    Mapping& operator=(Mapping&& other) noexcept;
+    ~Mapping();
+    void* data = nullptr;
+    std::size_t bytes = 0;
+  };
+  // The lazily filled grid. A copy starts empty: a cell's polynomial depends on its index only,
+  // so it refills to the same bits.
+  struct Grid {
+    Grid() = default;
+    Grid(const Grid& other) { reserve(other.step, other.half); }
+    Grid& operator=(const Grid& other) {
+      if (this != &other) reserve(other.step, other.half);
+      return *this;
+    }
+    Grid(Grid&&) noexcept = default;
+    Grid& operator=(Grid&&) noexcept = default;
+    void reserve(double grid_step, int half_cells);  // all cells empty
+
+    double step = 0.0;       // h [m]
+    double inv_step = 0.0;   // 1/h [1/m]
+    int half = 0;            // cells −half..half−1 per side
+    int side = 0;            // 2 half cells per side
+    std::int64_t filled = 0;
+    Mapping memory;          // side² cells, then side² ready flags
+    Cell* cells = nullptr;   // into memory; nullptr: no grid (uniform, or the mapping failed)
+    unsigned char* ready = nullptr;
+  };
+
+  // f, f_x h, f_y h, f_xy h² at the grid node (i, j) (node i at x = (i − half) h), from the modes.
+  void node_values(int i, int j, double (&out)[4]) const noexcept;
+  void fill_cell(std::size_t k, int i, int j) noexcept;  // cell k, lower-left node (i, j)
+
   // Mode wave vectors and phases, stored as separate arrays so that the per-mode cosines are
   // independent lanes the compiler can vectorise.
   std::array<double, kModes> kx_{};     // [rad/m]
   std::array<double, kModes> ky_{};     // [rad/m]
   std::array<double, kModes> phase_{};  // [rad]
   double amplitude_ = 0.0;  // a [-]
+  Grid grid_;
 };
 
 }  // namespace vfo

@@ -122,10 +122,23 @@ class Mtv3Plant {
   enum Index { kTheta = 0, kComX, kComY, kVelX, kVelY, kYawRate, kWheelL, kWheelR,
                kTorqueL, kTorqueR, kIntegralL, kIntegralR };
 
-  // ẋ at x, given c = cos x[kTheta] and s = sin x[kTheta] (the first RK4 stage shares them with
-  // update_contact_friction).
+  // Constants of derivative(), derived once from params_ and ground_ (set_ground): the contact
+  // arms and the reciprocals its divisions would otherwise repeat in every stage.
+  struct Coefficients {
+    double arm_x[3] = {0.0, 0.0, 0.0};  // [m] contact arms from the CoM, body frame: left, right, support
+    double arm_y[3] = {0.0, 0.0, 0.0};  // [m]
+    double inv_creep_x[3] = {0.0, 0.0, 0.0};  // [s/m] 1/creep velocity, longitudinal
+    double inv_creep_y[3] = {0.0, 0.0, 0.0};  // [s/m] 1/creep velocity, lateral
+    double inv_mass = 0.0;                 // [1/kg]
+    double inv_yaw_inertia = 0.0;          // [1/(kg m²)]
+    double inv_wheel_inertia = 0.0;        // [1/(kg m²)]
+    double inv_motor_time_constant = 0.0;  // [1/s]
+    double inv_free_speed = 0.0;           // [s/rad]
+  };
+
+  // ẋ at x, given c = cos x[kTheta] and s = sin x[kTheta] (rk4_step derives them for all stages
+  // from one sincos).
   State derivative(const State& x, double c, double s) const;
-  State derivative(const State& x) const { return derivative(x, std::cos(x[kTheta]), std::sin(x[kTheta])); }
   // Samples the friction field at the three contacts of state_ (heading cos c, sin s) into
   // contact_factor_ and the contacts' μN into max_force_. Done once per RK4 step (≤ 1 ms, ≤ 1 mm
   // of travel against patch wavelengths of several cm): μ is held over the step, which costs a
@@ -137,6 +150,7 @@ class Mtv3Plant {
   Mtv3Params params_;
   GroundParams ground_;
   FrictionField field_;
+  Coefficients coef_;
   Eigen::Vector3d contact_factor_ = Eigen::Vector3d::Ones();  // [-] local μ/μ0: left, right, support
   double max_force_[3] = {0.0, 0.0, 0.0};  // [N] μ N of each contact over the current RK4 step
   Eigen::Vector3d normal_ = Eigen::Vector3d::Zero();  // [N] left, right, support
