@@ -7,6 +7,7 @@
 
 #include "../util/target_clones.hpp"
 #include "vfo/math/angles.hpp"
+#include "vfo/math/series.hpp"
 #include "vfo/util/validate.hpp"
 
 namespace vfo {
@@ -59,22 +60,6 @@ void validate(const GroundParams& g) {
   require_non_negative("GroundParams.support_mu", g.support_mu);
   require_positive("GroundParams.support_creep", g.support_creep);
   // mu_variation and patch_size are checked by the FrictionField constructor.
-}
-
-// cos and sin of θ + δ from c = cos θ, s = sin θ for a stage's small angle step δ = (h/2) θ̇ or
-// h θ̇: the series of cos δ and sin δ to δ⁸ and δ⁷ (remainders < 3e-20 and 6e-18 for |δ| ≤ 0.05,
-// below the rounding of the result), the libm calls beyond that.
-inline void rotate_small(double c, double s, double theta, double delta, double& c_out, double& s_out) noexcept {
-  if (!(std::fabs(delta) <= 0.05)) {
-    c_out = std::cos(theta + delta);
-    s_out = std::sin(theta + delta);
-    return;
-  }
-  const double d2 = delta * delta;
-  const double cd = 1.0 - d2 * (1.0 / 2 - d2 * (1.0 / 24 - d2 * (1.0 / 720 - d2 * (1.0 / 40320))));
-  const double sd = delta * (1.0 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040))));
-  c_out = c * cd - s * sd;
-  s_out = s * cd + c * sd;
 }
 
 }  // namespace
@@ -169,24 +154,15 @@ VFO_INLINE_INTO_CLONES Mtv3Plant::State Mtv3Plant::derivative(const State& x, do
 
   // Creep law of ground.hpp at the left wheel, right wheel and support contacts:
   // F = −μN tanh(|s̃|) s̃/|s̃|, s̃ = (s_x/c_x, s_y/c_y), s the contact's slip velocity (body frame,
-  // the wheel rims' speed taken off), all three side by side so that their divisions, square
-  // roots and exps overlap.
+  // the wheel rims' speed taken off), all three side by side; the gain tanh(|s̃|)/|s̃| from |s̃|²
+  // (tanh_ratio_of_square: a gripping contact needs no square root or exp).
   const double rim[3] = {r * x[kWheelL], r * x[kWheelR], 0.0};
-  double sx[3], sy[3], n[3], gain[3];
+  double sx[3], sy[3], gain[3];
   for (int i = 0; i < 3; ++i) {
     sx[i] = (vel_x - w * k.arm_y[i] - rim[i]) * k.inv_creep_x[i];
     sy[i] = (vel_y + w * k.arm_x[i]) * k.inv_creep_y[i];
-    n[i] = std::sqrt(sx[i] * sx[i] + sy[i] * sy[i]);
   }
-  for (int i = 0; i < 3; ++i) {
-    // tanh(n)/n → 1 − n²/3 near 0; the series avoids 0/0 and is exact to double precision there.
-    // Above it, tanh n = (1 − e^{−2n})/(1 + e^{−2n}): one exp, cheaper than std::tanh here. Both
-    // are computed and one selected.
-    const double t = std::exp(-2.0 * n[i]);
-    const double series = 1.0 - n[i] * n[i] * (1.0 / 3.0);
-    const double exact = (1.0 - t) / ((1.0 + t) * std::max(n[i], 1e-300));
-    gain[i] = -max_force_[i] * (n[i] < 1e-4 ? series : exact);
-  }
+  for (int i = 0; i < 3; ++i) gain[i] = -max_force_[i] * tanh_ratio_of_square(sx[i] * sx[i] + sy[i] * sy[i]);
   double fx[3], fy[3];
   for (int i = 0; i < 3; ++i) {
     fx[i] = gain[i] * sx[i];
@@ -255,18 +231,18 @@ void Mtv3Plant::sample_contact_friction(double c, double s) {
 VFO_AVX_CLONES
 void Mtv3Plant::rk4_step(double h) {
   // One sincos per step: the later stages' headings are the first's rotated by their small
-  // angle steps (rotate_small).
+  // angle steps (rotate_by_small_angle).
   const double theta = state_[kTheta];
   const double c = std::cos(theta);
   const double s = std::sin(theta);
   update_contact_friction(c, s);
   double c2, s2, c3, s3, c4, s4;
   const State k1 = derivative(state_, c, s);
-  rotate_small(c, s, theta, 0.5 * h * k1[kTheta], c2, s2);
+  rotate_by_small_angle(c, s, theta, 0.5 * h * k1[kTheta], c2, s2);
   const State k2 = derivative(state_ + 0.5 * h * k1, c2, s2);
-  rotate_small(c, s, theta, 0.5 * h * k2[kTheta], c3, s3);
+  rotate_by_small_angle(c, s, theta, 0.5 * h * k2[kTheta], c3, s3);
   const State k3 = derivative(state_ + 0.5 * h * k2, c3, s3);
-  rotate_small(c, s, theta, h * k3[kTheta], c4, s4);
+  rotate_by_small_angle(c, s, theta, h * k3[kTheta], c4, s4);
   const State k4 = derivative(state_ + h * k3, c4, s4);
   state_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace vfo {
 namespace {
@@ -124,6 +126,67 @@ TEST(FrictionField, FactorsOfThreePointsAreFactorBitForBit) {
   FrictionField().factors({0.1, 0.2, 0.3}, {0.0, 1.0, 2.0}, ones);
   EXPECT_EQ(ones[0], 1.0);
   EXPECT_EQ(ones[2], 1.0);
+}
+
+// The grid the plant samples (sampled_factors) against the exact sum, at 20,000 random points
+// over the grid, on the three presets' patch sizes and amplitudes: the bicubic Hermite error
+// with h = patch/16 is of order (h⁴/384) Σ(k_x⁴ + k_y⁴) sqrt(2/N) (the largest |k| h ≈ 0.35);
+// measured: at most 2.1e-5 of the unit field, i.e. ≤ 6e-6 in μ/μ0 on C.
+TEST(FrictionField, SampledFactorsAreTheExactFieldTo3e5OfItsAmplitude) {
+  struct Case { double a, patch; std::uint64_t seed; };
+  for (const Case& c : {Case{0.15, 0.15, 5}, Case{0.18, 0.15, 4}, Case{0.30, 0.13, 5}, Case{1.0, 0.05, 9}}) {
+    FrictionField field(c.a, c.patch, c.seed);
+    ASSERT_GT(field.grid_step(), 0.0);
+    EXPECT_DOUBLE_EQ(field.grid_step(), c.patch / FrictionField::kGridPerPatch);
+    EXPECT_GE(field.grid_half_width(), std::min(4.0, FrictionField::kGridMaxHalf * field.grid_step()) - 1e-12);
+    std::mt19937_64 rng(c.seed);
+    std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
+    double worst = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+      const double x = coordinate(rng), y = coordinate(rng);
+      const double exact = field.factor(x, y);
+      if (exact == FrictionField::kMinFactor) continue;  // on the floor both are the floor
+      worst = std::max(worst, std::fabs(field.sampled_factor(x, y) - exact));
+    }
+    EXPECT_LT(worst, 3e-5 * c.a) << "patch " << c.patch;
+    EXPECT_GT(worst, 0.0);  // it is an interpolation, not the sum
+    EXPECT_GT(field.grid_cells_filled(), 1000);
+  }
+}
+
+// A sample depends on its point only: two fields visited in opposite orders, and a copy (which
+// starts with an empty grid), give the same bits; off the grid and for three points at once it is
+// what factors() gives.
+TEST(FrictionField, SampledFactorsDoNotDependOnTheOrderOfVisitsOrOnCopies) {
+  FrictionField forward(0.3, 0.13, 5);
+  FrictionField backward(0.3, 0.13, 5);
+  constexpr int kPoints = 3000;
+  std::vector<double> xs(kPoints), ys(kPoints), first(kPoints);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> coordinate(-0.6, 0.6);
+  for (int i = 0; i < kPoints; ++i) {
+    xs[i] = coordinate(rng);
+    ys[i] = coordinate(rng);
+    first[i] = forward.sampled_factor(xs[i], ys[i]);
+  }
+  int differing = 0;
+  for (int i = kPoints - 1; i >= 0; --i) differing += backward.sampled_factor(xs[i], ys[i]) != first[i];
+  FrictionField copy = forward;
+  EXPECT_EQ(copy.grid_cells_filled(), 0);
+  for (int i = 0; i < kPoints; ++i) differing += copy.sampled_factor(xs[i], ys[i]) != first[i];
+  for (int i = 0; i + 2 < kPoints; i += 3) {
+    double out[3];
+    forward.sampled_factors({xs[i], xs[i + 1], xs[i + 2]}, {ys[i], ys[i + 1], ys[i + 2]}, out);
+    for (int p = 0; p < 3; ++p) differing += out[p] != first[i + p];
+  }
+  EXPECT_EQ(differing, 0);
+  // Off the grid: the exact sum (all three points, if one is off).
+  const double far = forward.grid_half_width() + 1.0;
+  double out[3], exact[3];
+  forward.sampled_factors({0.1, far, 0.2}, {0.0, 0.3, -0.1}, out);
+  forward.factors({0.1, far, 0.2}, {0.0, 0.3, -0.1}, exact);
+  for (int p = 0; p < 3; ++p) EXPECT_EQ(out[p], exact[p]);
+  EXPECT_EQ(FrictionField().sampled_factor(0.3, 0.4), 1.0);
 }
 
 // With a = 1 the raw 1 + f dips below 0.1 on ≈ 18 % of the area (f < −0.9); μ must not.

@@ -30,14 +30,16 @@
 /// a = 0.25 that is a 3.6σ dip, hit on a few 1e-4 of the area).
 ///
 /// The plant samples the field through sampled_factors(): bicubic Hermite interpolation on a
-/// square grid of step h = patch_size / kGridPerPatch whose nodes hold f and its exact
-/// derivatives f_x h, f_y h, f_xy h². The nodes are filled the first time a contact comes near
-/// them (the robot re-drives the same ground, so after the first pass a sample costs a few
-/// dozen flops instead of kModes cosines) and each node's value depends on its index only, so a
-/// run is the same bit for bit whatever the order of the visits and whether the grid was warm.
-/// Error: with exact node derivatives the tensor Hermite error is ≲ (h⁴/384) Σ(k_x⁴ + k_y⁴) ·
-/// sqrt(2/N); the largest mode has |k| h ≈ 0.35 at h = patch_size/16, and the measured error is
-/// below 4e-6 of the unit field (test_friction_field.cpp), i.e. ≲ 1e-6 in μ/μ0 on A–C.
+/// square grid of step h = patch_size / kGridPerPatch, built from f and its exact derivatives
+/// f_x, f_y, f_xy at the nodes (C¹ across cells). A cell's polynomial is computed the first time
+/// a contact enters it (the robot re-drives the same ground, so after the first pass a sample
+/// costs a dozen multiply-adds instead of kModes cosines) and depends on the cell's index only,
+/// so a run is the same bit for bit whatever the order of the visits and whether the grid was
+/// warm. Error: of order (h⁴/384) Σ(k_x⁴ + k_y⁴) sqrt(2/N); the largest mode has |k| h ≈ 0.35 at
+/// h = patch_size/16, and the measured error is at most 2.1e-5 of the unit field, ≤ 6e-6 in
+/// μ/μ0 on A–C (test_friction_field.cpp). For scale: μ is held over an RK4 step (≤ 1 mm of
+/// travel), over which μ/μ0 moves by ≈ 6e-3 on C (RMS gradient a·2√2/patch_size): the
+/// interpolation error is three orders below the model's own sampling of μ.
 
 #include <array>
 #include <cstddef>
