@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <sys/mman.h>
 
@@ -84,17 +85,15 @@ void FrictionField::Grid::reserve(double grid_step, int half_cells) {
   filled = 0;
   memory = Mapping();
   cells = nullptr;
-  ready = nullptr;
   if (half_cells <= 0) return;
   const std::size_t count = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
-  memory = Mapping(count * (sizeof(Cell) + 1));
+  memory = Mapping(count * sizeof(Cell));
   if (memory.data == nullptr) {  // no address space: sampled_factors() uses the exact sum
     half = 0;
     side = 0;
     return;
   }
   cells = static_cast<Cell*>(memory.data);
-  ready = reinterpret_cast<unsigned char*>(cells + count);
 }
 
 namespace {
@@ -146,6 +145,12 @@ void FrictionField::factors(const double (&x)[3], const double (&y)[3], double (
     for (int p = 0; p < 3; ++p) sum[p] += terms[p][i];
   }
   for (int p = 0; p < 3; ++p) out[p] = std::max(1.0 + amplitude_ * (std::sqrt(2.0 / kModes) * sum[p]), kMinFactor);
+}
+
+bool FrictionField::is_empty(const Cell& cell) noexcept {
+  std::uint64_t bits;
+  std::memcpy(&bits, &cell.c[0][0], sizeof bits);
+  return bits == 0;
 }
 
 // (sin a = cos(a − π/2) through the same polynomial as shape().)
@@ -209,7 +214,10 @@ __attribute__((noinline)) void FrictionField::fill_cell(std::size_t k, int i, in
       cell.c[r][c] = sum;
     }
   }
-  grid_.ready[k] = 1;
+  // The fill mark: a filled cell never has c[0][0] with all bits zero (mmap's zero pages); an
+  // exact +0 becomes −0, which leaves every sample's value and bits unchanged (−0 + x = x; an
+  // all-zero sum gives 1 + a·(±0) = 1).
+  if (is_empty(cell)) cell.c[0][0] = -0.0;
   ++grid_.filled;
 }
 
@@ -236,7 +244,7 @@ void FrictionField::sampled_factors(const double (&x)[3], const double (&y)[3], 
     const double u = gx[p] - i;
     const double v = gy[p] - j;
     const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(grid_.side) + static_cast<std::size_t>(i);
-    if (!grid_.ready[k]) fill_cell(k, i, j);
+    if (is_empty(grid_.cells[k])) fill_cell(k, i, j);
     const Cell& cell = grid_.cells[k];
     // q_b = Σ_a c[a][b] u^a (four lanes b), then f = Σ_b q_b v^b.
     double q[4];

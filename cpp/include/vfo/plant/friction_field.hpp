@@ -94,8 +94,8 @@ class FrictionField {
 
  private:
   // The bicubic polynomial of one grid cell: f = Σ_ab c[a][b] u^a v^b, (u, v) ∈ [0, 1]² the
-  // position in the cell in steps.
-  struct Cell {
+  // position in the cell in steps. Two cache lines; the fill mark is in them (see fill_cell).
+  struct alignas(64) Cell {
     double c[4][4];
   };
   // Anonymous private mapping of `bytes` zero bytes: the kernel maps a page the first time it is
@@ -129,14 +129,14 @@ class FrictionField {
     int half = 0;            // cells −half..half−1 per side
     int side = 0;            // 2 half cells per side
     std::int64_t filled = 0;
-    Mapping memory;          // side² cells, then side² ready flags
+    Mapping memory;          // side² cells; an all-zero c[0][0] marks a cell not yet filled
     Cell* cells = nullptr;   // into memory; nullptr: no grid (uniform, or the mapping failed)
-    unsigned char* ready = nullptr;
   };
 
   // f, f_x h, f_y h, f_xy h² at the grid node (i, j) (node i at x = (i − half) h), from the modes.
   void node_values(int i, int j, double (&out)[4]) const noexcept;
   void fill_cell(std::size_t k, int i, int j) noexcept;  // cell k, lower-left node (i, j)
+  static bool is_empty(const Cell& cell) noexcept;
 
   // Mode wave vectors and phases, stored as separate arrays so that the per-mode cosines are
   // independent lanes the compiler can vectorise.
