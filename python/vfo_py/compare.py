@@ -50,6 +50,7 @@ METRICS = {
     "wheel_limit_frames": "wheel-limit frames",
 }
 _SCALE = {"rms_e": 1e3, "max_e": 1e3}  # shown in mm
+LOST_RMS = metrics.LOST_RMS  # [m] runs above it have lost the path (see there)
 _KEYS = ("ground", "trajectory", "tracker", "compensation")
 
 
@@ -108,7 +109,7 @@ def run_compare(*, grounds: Sequence[str] = ("A", "B", "C"), seeds: Sequence[int
 def aggregate(rows: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
     """Mean and standard deviation (population, 0 for one seed) over the seeds of each
     (ground, trajectory, tracker, compensation), in first-seen order: ``<metric>_mean``,
-    ``<metric>_std`` and ``seeds``."""
+    ``<metric>_std``, ``seeds`` and ``lost`` (runs with RMS ‖e*‖ > :data:`LOST_RMS`)."""
     groups: dict[tuple, list[Mapping[str, Any]]] = {}
     for row in rows:
         groups.setdefault(tuple(row[k] for k in _KEYS), []).append(row)
@@ -116,6 +117,7 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
     for key, members in groups.items():
         entry: dict[str, Any] = dict(zip(_KEYS, key))
         entry["seeds"] = len(members)
+        entry["lost"] = sum(1 for r in members if float(r["rms_e"]) > LOST_RMS)
         for m in METRICS:
             values = np.array([float(r[m]) for r in members])
             entry[f"{m}_mean"] = float(values.mean())
@@ -134,12 +136,13 @@ def _cell(entry: Mapping[str, Any], metric: str) -> str:
 
 
 def format_markdown(summary: Sequence[Mapping[str, Any]]) -> str:
-    """The aggregated rows as a Markdown table (mean ± std over seeds)."""
-    header = ["ground", "trajectory", "tracker", "comp.", *METRICS.values()]
+    """The aggregated rows as a Markdown table (mean ± std over seeds; "lost": runs off the path,
+    RMS ‖e*‖ > :data:`LOST_RMS`, whose numbers are not comparable)."""
+    header = ["ground", "trajectory", "tracker", "comp.", *METRICS.values(), f"lost (RMS > {LOST_RMS * 1e3:.0f} mm)"]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for e in summary:
         cells = [e["ground"], e["trajectory"], e["tracker"], "ON" if e["compensation"] else "OFF",
-                 *(_cell(e, m) for m in METRICS)]
+                 *(_cell(e, m) for m in METRICS), f"{e['lost']}/{e['seeds']}"]
         lines.append("| " + " | ".join(str(c) for c in cells) + " |")
     return "\n".join(lines)
 
@@ -215,7 +218,10 @@ def report_section(result: Mapping[str, Any], base: str | Path) -> str:
         "The VFO law beside RAMSETE, the LTV unicycle LQR, Kanayama et al. 1990 and dynamic feedback "
         "linearisation, each with the skid-corrected reference (compensation ON) and without (OFF), "
         f"over t ≥ 0 of 2 s + 20 s runs ({result['seconds']:.1f} s for all runs). `vfo compare` runs "
-        "several seeds (mean ± std).", "", *figures, "", format_markdown(result["summary"]), ""])
+        "several seeds (mean ± std). A run with RMS ‖e*‖ above "
+        f"{LOST_RMS * 1e3:.0f} mm has lost the path (last column): its numbers describe a robot "
+        "wandering off and change by tens of percent with any change of rounding, so read them as "
+        "\"lost\", not as a ranking.", "", *figures, "", format_markdown(result["summary"]), ""])
 
 
 def quick(*, out: str | Path, grounds: Sequence[str] = ("A", "B", "C"), seed: int = 1,

@@ -21,7 +21,7 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from vfo_py import _core, atomic
+from vfo_py import _core, atomic, metrics
 
 KINDS = ("paper", "observer")
 GROUNDS = ("A", "B", "C")
@@ -114,7 +114,8 @@ def run_study(*, seeds: int = 10, workers: int = 2,
             results[key] = value
             if progress is not None:
                 progress(i + 1, len(jobs), "estimator study")
-    out: dict[str, Any] = {"seeds": seeds, "by_seed": {}, "robust": {}, "lemniscate": {}, "kinematic": {}}
+    out: dict[str, Any] = {"seeds": seeds, "by_seed": {}, "robust": {}, "robust_rms": {}, "lemniscate": {},
+                           "kinematic": {}, "lost": []}
     for g in GROUNDS:
         for k in KINDS:
             r = [results[("seeds", g, k, s)] for s in range(1, seeds + 1)]
@@ -124,7 +125,12 @@ def run_study(*, seeds: int = 10, workers: int = 2,
             for name in [*variations(), *ground_variations(g)]:
                 out["robust"][(name.split(" ×")[0] if name.startswith("friction") else name, name, g, k)] = \
                     results[("robust", g, k, name)][0]
+                out["robust_rms"][(name, g, k)] = results[("robust", g, k, name)][1:]
             out["lemniscate"][(g, k)] = results[("lemniscate", g, k)]
+    # A change under which the robot loses the path with either kind, compensated or not: its
+    # ON/OFF ratio compares two robots off the path and is not a measure of the estimator.
+    out["lost"] = sorted({(name, g) for (name, g, _k) in out["robust_rms"]
+                          if all(min(out["robust_rms"][(name, g, k)]) > metrics.LOST_RMS for k in KINDS)})
     for k in KINDS:
         for skid in ("constant", "per-lap"):
             out["kinematic"][(k, skid)] = kinematic_residual(kind=k, skid=skid)
@@ -148,12 +154,23 @@ def markdown(study: Mapping[str, Any]) -> str:
               "| change | " + " | ".join(f"{g} {k}" for g in GROUNDS for k in KINDS) + " |",
               "|---|" + "---:|" * (len(GROUNDS) * len(KINDS))]
     robust = {(name, g, k): v for (_, name, g, k), v in study["robust"].items()}
+    lost = {tuple(x) for x in study["lost"]}
     for name in names:
-        lines.append(f"| {name} | " + " | ".join(f"{robust[(name, g, k)]:.2f}" for g in GROUNDS for k in KINDS) + " |")
-    worst = {k: max(v for (name, g, kk), v in robust.items() if kk == k) for k in KINDS}
-    lines += ["", "Worst case: " + ", ".join(f"{k} {v:.2f}" for k, v in worst.items())
-              + " (C with friction ×0.8 lies below the circle's break-away grip: the robot slides off "
-                "with or without compensation).", ""]
+        lines.append(f"| {name} | " + " | ".join("lost" if (name, g) in lost else f"{robust[(name, g, k)]:.2f}"
+                                                 for g in GROUNDS for k in KINDS) + " |")
+    held = {key: v for key, v in robust.items() if (key[0], key[1]) not in lost}
+    worst = {k: max(v for (name, g, kk), v in held.items() if kk == k) for k in KINDS}
+    lines += ["", "Worst case: " + ", ".join(f"{k} {v:.2f}" for k, v in worst.items()) + "."]
+    for name, g in sorted(lost):
+        rms = study["robust_rms"]
+        lines += ["", f"Lost: {g} with {name} — the robot leaves the path with either kind, compensation ON or "
+                  f"OFF (RMS ‖e*‖ > {metrics.LOST_RMS * 1e3:.0f} mm in both: "
+                  + ", ".join(f"{k} {rms[(name, g, k)][0] * 1e3:.0f} / {rms[(name, g, k)][1] * 1e3:.0f} mm ON / OFF"
+                              for k in KINDS)
+                  + "); C's μ0 × 0.8 = 0.39 lies below the circle's break-away grip (≈ 0.43, ground.cpp). "
+                    "The ratio of two robots off the path is not a measure of the estimator (it moves from "
+                    "0.4 to 1.4 with a 1e-5 change of friction), so it is not shown."]
+    lines.append("")
     lines += ["### Lemniscate (seed 1): ON/OFF (RMS ON)", "", "| ground | " + " | ".join(KINDS) + " |",
               "|---|" + "---:|" * len(KINDS)]
     for g in GROUNDS:

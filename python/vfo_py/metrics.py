@@ -39,12 +39,19 @@ __all__ = [
     "skid",
     "tracking",
     "ratio",
+    "LOST_RMS",
 ]
 
 #: Seconds left out after each compensator switch, by default, in every ‖e*‖ statistic [s].
 #: 0: whole Table 1 intervals, as the paper's schedule defines them; pass e.g. ``settle=2.0`` to
 #: compare steady states without the transient that follows toggling the compensator.
 DEFAULT_SETTLE = 0.0
+
+#: A run whose RMS ‖e*‖ exceeds this has lost the path [m]: a third of the paper circle's radius.
+#: Its numbers describe a robot off the path, not a tracking quality; the worst (wheels at their
+#: limits, RMS 0.2–0.7 m) change by tens of percent with a 1e-5 change of friction or of rounding.
+#: The tables (`vfo compare`, the estimator study) mark lost runs instead of ranking them.
+LOST_RMS = 0.1
 
 Signals = Mapping[str, np.ndarray]
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from vfo_py import estimator_study
+from vfo_py import estimator_study, metrics
 
 
 @pytest.fixture(scope="module")
@@ -21,10 +21,20 @@ def test_observer_beats_the_papers_scheme_everywhere(study):
         assert observer < 0.7 * paper, g
         assert observer < 0.32, g
     robust = {(name, g, k): v for (_, name, g, k), v in study["robust"].items()}
+    # Where the robot keeps the path, the observer is never worse than no compensation and beats
+    # the paper's scheme; the one change under which it loses the path with either kind, ON or OFF,
+    # is C with friction ×0.8 (μ0 0.39, below the circle's break-away grip): there both kinds'
+    # errors exceed a third of the radius, and their ratio is not the estimator's.
+    lost = {tuple(x) for x in study["lost"]}
+    assert lost == {("friction ×0.8", "C")}
     for (name, g, k), v in robust.items():
-        if k == "observer":
+        if (name, g) in lost:
+            assert all(rms > metrics.LOST_RMS for kind in estimator_study.KINDS
+                       for rms in study["robust_rms"][(name, g, kind)]), (name, g)
+        elif k == "observer":
             assert v < 1.0, (name, g)  # never worse than without compensation
             assert v < robust[(name, g, "paper")], (name, g)
+            assert study["robust_rms"][(name, g, k)][0] < metrics.LOST_RMS, (name, g)  # on the path when ON
     assert study["robust"] and len(robust) == 2 * 3 * 10
 
 
@@ -38,5 +48,8 @@ def test_kinematic_residuals(study):
 def test_markdown_and_figure(study, tmp_path):
     text = estimator_study.markdown(study)
     assert "| A |" in text and "wheel loop τ ×3" in text and "Lemniscate" in text
+    assert "Lost: C with friction ×0.8" in text and "| friction ×0.8 |" in text
+    row = next(line for line in text.splitlines() if line.startswith("| friction ×0.8 |"))
+    assert row.endswith("| lost | lost |")
     png = estimator_study.write_figure(study, tmp_path / "fig.png")
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
