@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <utility>
 
 #include <sys/mman.h>
 
@@ -29,7 +33,7 @@ double uniform01(std::uint64_t& state) {
 
 }  // namespace
 
-FrictionField::FrictionField(double mu_variation, double patch_size, std::uint64_t seed) {
+FrictionField::FrictionField(double mu_variation, double patch_size, std::uint64_t seed, GridSharing sharing) {
   require_in_range("GroundParams.mu_variation", mu_variation, 0.0, 1.0);
   require_positive("GroundParams.patch_size", patch_size);
   amplitude_ = mu_variation;
@@ -46,11 +50,7 @@ FrictionField::FrictionField(double mu_variation, double patch_size, std::uint64
     phase_[i] = kTwoPi * uniform01(state);
   }
   if (amplitude_ > 0.0) {
-    const double step = patch_size / kGridPerPatch;
-    // Nodes up to ±4 m from the origin where the patches are large enough, never more than
-    // kGridMaxHalf per side; a larger or tiny-patch workspace uses the exact sum outside.
-    const double half = std::min(static_cast<double>(kGridMaxHalf), std::ceil(4.0 / step));  // cells
-    grid_.reserve(step, static_cast<int>(half));
+    grid_ = sharing == GridSharing::kShared ? shared_grid(patch_size, seed) : make_grid(patch_size);
   }
 }
 
@@ -77,23 +77,43 @@ FrictionField::Mapping::~Mapping() {
   if (data != nullptr) ::munmap(data, bytes);
 }
 
-void FrictionField::Grid::reserve(double grid_step, int half_cells) {
-  step = grid_step;
-  inv_step = grid_step > 0.0 ? 1.0 / grid_step : 0.0;
-  half = half_cells;
-  side = 2 * half_cells;
-  filled = 0;
-  memory = Mapping();
-  cells = nullptr;
-  if (half_cells <= 0) return;
+FrictionField::Grid::Grid(double grid_step, int half_cells)
+    : step(grid_step), inv_step(1.0 / grid_step), half(half_cells), side(2 * half_cells) {
   const std::size_t count = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
   memory = Mapping(count * sizeof(Cell));
-  if (memory.data == nullptr) {  // no address space: sampled_factors() uses the exact sum
-    half = 0;
-    side = 0;
-    return;
+  cells = static_cast<Cell*>(memory.data);  // null if there is no address space: exact sums
+}
+
+std::shared_ptr<FrictionField::Grid> FrictionField::make_grid(double patch_size) {
+  const double step = patch_size / kGridPerPatch;
+  // Cells up to ±4 m from the origin where the patches are large enough, never more than
+  // kGridMaxHalf per side; beyond it (a larger or tiny-patch workspace) the exact sums.
+  const int half = static_cast<int>(std::min(static_cast<double>(kGridMaxHalf), std::ceil(4.0 / step)));
+  return std::make_shared<Grid>(step, half);
+}
+
+std::shared_ptr<FrictionField::Grid> FrictionField::shared_grid(double patch_size, std::uint64_t seed) {
+  struct Registry {
+    std::mutex mutex;
+    std::map<std::pair<std::uint64_t, std::uint64_t>, std::weak_ptr<Grid>> grids;
+    std::deque<std::shared_ptr<Grid>> recent;  // the last kKept grids handed out stay alive
+  };
+  constexpr std::size_t kKept = 4;
+  // Never destroyed: a plant in another static object may outlive any static registry.
+  static Registry* registry = new Registry;
+  std::uint64_t patch_bits;
+  std::memcpy(&patch_bits, &patch_size, sizeof patch_bits);
+  const std::lock_guard<std::mutex> guard(registry->mutex);
+  std::shared_ptr<Grid>& keep = registry->recent.emplace_back();
+  std::weak_ptr<Grid>& slot = registry->grids[{patch_bits, seed}];
+  keep = slot.lock();
+  if (!keep) {
+    keep = make_grid(patch_size);
+    slot = keep;
   }
-  cells = static_cast<Cell*>(memory.data);
+  std::shared_ptr<Grid> grid = keep;
+  if (registry->recent.size() > kKept) registry->recent.pop_front();
+  return grid;
 }
 
 namespace {
@@ -147,17 +167,12 @@ void FrictionField::factors(const double (&x)[3], const double (&y)[3], double (
   for (int p = 0; p < 3; ++p) out[p] = std::max(1.0 + amplitude_ * (std::sqrt(2.0 / kModes) * sum[p]), kMinFactor);
 }
 
-bool FrictionField::is_empty(const Cell& cell) noexcept {
-  std::uint64_t bits;
-  std::memcpy(&bits, &cell.c[0][0], sizeof bits);
-  return bits == 0;
-}
 
 // (sin a = cos(a − π/2) through the same polynomial as shape().)
 void FrictionField::node_values(int i, int j, double (&out)[4]) const noexcept {
   constexpr double kHalfPi = 1.5707963267948966;
-  const double x = (i - grid_.half) * grid_.step;
-  const double y = (j - grid_.half) * grid_.step;
+  const double x = (i - grid_->half) * grid_->step;
+  const double y = (j - grid_->half) * grid_->step;
   std::array<double, kModes> cosines, sines;
   for (int m = 0; m < kModes; ++m) {
     const double a = kx_[m] * x + ky_[m] * y + phase_[m];
@@ -172,7 +187,7 @@ void FrictionField::node_values(int i, int j, double (&out)[4]) const noexcept {
     fxy -= kx_[m] * ky_[m] * cosines[m];
   }
   const double norm = std::sqrt(2.0 / kModes);
-  const double h = grid_.step;
+  const double h = grid_->step;
   out[0] = norm * f;
   out[1] = norm * fx * h;
   out[2] = norm * fy * h;
@@ -206,19 +221,34 @@ __attribute__((noinline)) void FrictionField::fill_cell(std::size_t k, int i, in
       ag[r][c] = sum;
     }
   }
-  Cell& cell = grid_.cells[k];
+  double coefficients[4][4];
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) {
       double sum = 0.0;
       for (int m = 0; m < 4; ++m) sum += ag[r][m] * kA[c][m];
-      cell.c[r][c] = sum;
+      coefficients[r][c] = sum;
     }
   }
   // The fill mark: a filled cell never has c[0][0] with all bits zero (mmap's zero pages); an
   // exact +0 becomes −0, which leaves every sample's value and bits unchanged (−0 + x = x; an
   // all-zero sum gives 1 + a·(±0) = 1).
-  if (is_empty(cell)) cell.c[0][0] = -0.0;
-  ++grid_.filled;
+  std::uint64_t bits;
+  std::memcpy(&bits, &coefficients[0][0], sizeof bits);
+  if (bits == 0) coefficients[0][0] = -0.0;
+  Grid& grid = *grid_;
+  while (grid.lock.test_and_set(std::memory_order_acquire)) {
+  }  // another plant is filling a cell (≈ 1 µs)
+  Cell& cell = grid.cells[k];
+  if (is_empty(cell)) {
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        if (r != 0 || c != 0) cell.c[r][c] = coefficients[r][c];
+      }
+    }
+    __atomic_store(&cell.c[0][0], &coefficients[0][0], __ATOMIC_RELEASE);  // publishes the cell
+    grid.filled.fetch_add(1, std::memory_order_relaxed);
+  }
+  grid.lock.clear(std::memory_order_release);
 }
 
 VFO_AVX_CLONES
@@ -228,11 +258,16 @@ void FrictionField::sampled_factors(const double (&x)[3], const double (&y)[3], 
     return;
   }
   double gx[3], gy[3];
-  bool inside = grid_.cells != nullptr;
+  if (!grid_ || grid_->cells == nullptr) {  // no address space for the grid: the exact sums
+    factors(x, y, out);
+    return;
+  }
+  const Grid& grid = *grid_;
+  bool inside = true;
   for (int p = 0; p < 3; ++p) {
-    gx[p] = x[p] * grid_.inv_step + grid_.half;
-    gy[p] = y[p] * grid_.inv_step + grid_.half;
-    inside = inside && gx[p] >= 0.0 && gy[p] >= 0.0 && gx[p] < grid_.side && gy[p] < grid_.side;
+    gx[p] = x[p] * grid.inv_step + grid.half;
+    gy[p] = y[p] * grid.inv_step + grid.half;
+    inside = inside && gx[p] >= 0.0 && gy[p] >= 0.0 && gx[p] < grid.side && gy[p] < grid.side;
   }
   if (!inside) {  // off the grid (or not finite, or no grid): the exact sums
     factors(x, y, out);
@@ -243,9 +278,9 @@ void FrictionField::sampled_factors(const double (&x)[3], const double (&y)[3], 
     const int j = static_cast<int>(gy[p]);
     const double u = gx[p] - i;
     const double v = gy[p] - j;
-    const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(grid_.side) + static_cast<std::size_t>(i);
-    if (is_empty(grid_.cells[k])) fill_cell(k, i, j);
-    const Cell& cell = grid_.cells[k];
+    const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(grid.side) + static_cast<std::size_t>(i);
+    if (is_empty(grid.cells[k])) fill_cell(k, i, j);
+    const Cell& cell = grid.cells[k];
     // q_b = Σ_a c[a][b] u^a (four lanes b), then f = Σ_b q_b v^b.
     double q[4];
     for (int b = 0; b < 4; ++b) q[b] = cell.c[0][b] + u * (cell.c[1][b] + u * (cell.c[2][b] + u * cell.c[3][b]));

@@ -154,12 +154,11 @@ TEST(FrictionField, SampledFactorsAreTheExactFieldTo3e5OfItsAmplitude) {
   }
 }
 
-// A sample depends on its point only: two fields visited in opposite orders, and a copy (which
-// starts with an empty grid), give the same bits; off the grid and for three points at once it is
-// what factors() gives.
-TEST(FrictionField, SampledFactorsDoNotDependOnTheOrderOfVisitsOrOnCopies) {
-  FrictionField forward(0.3, 0.13, 5);
-  FrictionField backward(0.3, 0.13, 5);
+// A sample depends on its point only: fields of the same patch size and seed share one grid
+// (filled once per process: a second field refills nothing), a private grid filled in the
+// opposite order and a copy give the same bits, other seeds and patch sizes get their own grid;
+// off the grid and for three points at once it is what factors() gives.
+TEST(FrictionField, SampledFactorsDoNotDependOnTheOrderOfVisitsOrOnSharing) {
   constexpr int kPoints = 3000;
   std::vector<double> xs(kPoints), ys(kPoints), first(kPoints);
   std::mt19937_64 rng(3);
@@ -167,12 +166,32 @@ TEST(FrictionField, SampledFactorsDoNotDependOnTheOrderOfVisitsOrOnCopies) {
   for (int i = 0; i < kPoints; ++i) {
     xs[i] = coordinate(rng);
     ys[i] = coordinate(rng);
-    first[i] = forward.sampled_factor(xs[i], ys[i]);
   }
+  // A seed no other test uses, so that this process's grid for it starts empty.
+  FrictionField forward(0.3, 0.13, 987654321);
+  EXPECT_EQ(forward.grid_cells_filled(), 0);
+  for (int i = 0; i < kPoints; ++i) first[i] = forward.sampled_factor(xs[i], ys[i]);
+  const std::int64_t filled = forward.grid_cells_filled();
+  EXPECT_GT(filled, 1000);
+  // The same ground built again: it shares the filled grid and samples the same bits.
+  FrictionField again(0.3, 0.13, 987654321);
+  EXPECT_EQ(again.grid_cells_filled(), filled);
   int differing = 0;
+  for (int i = kPoints - 1; i >= 0; --i) differing += again.sampled_factor(xs[i], ys[i]) != first[i];
+  EXPECT_EQ(again.grid_cells_filled(), filled);  // nothing refilled
+  // Another amplitude shares the unit field's grid too: 1 + a f from the same f.
+  FrictionField weaker(0.15, 0.13, 987654321);
+  EXPECT_EQ(weaker.grid_cells_filled(), filled);
+  // A grid of its own (not shared), filled in the opposite order: the same bits.
+  FrictionField backward(0.3, 0.13, 987654321, FrictionField::GridSharing::kPrivate);
+  EXPECT_EQ(backward.grid_cells_filled(), 0);
   for (int i = kPoints - 1; i >= 0; --i) differing += backward.sampled_factor(xs[i], ys[i]) != first[i];
+  EXPECT_EQ(backward.grid_cells_filled(), filled);
+  EXPECT_EQ(forward.grid_cells_filled(), filled);
+  // Another seed or patch size: another grid.
+  EXPECT_EQ(FrictionField(0.3, 0.13, 987654322).grid_cells_filled(), 0);
+  EXPECT_EQ(FrictionField(0.3, 0.12, 987654321).grid_cells_filled(), 0);
   FrictionField copy = forward;
-  EXPECT_EQ(copy.grid_cells_filled(), 0);
   for (int i = 0; i < kPoints; ++i) differing += copy.sampled_factor(xs[i], ys[i]) != first[i];
   for (int i = 0; i + 2 < kPoints; i += 3) {
     double out[3];

@@ -35,15 +35,19 @@
 /// a contact enters it (the robot re-drives the same ground, so after the first pass a sample
 /// costs a dozen multiply-adds instead of kModes cosines) and depends on the cell's index only,
 /// so a run is the same bit for bit whatever the order of the visits and whether the grid was
-/// warm. Error: of order (h⁴/384) Σ(k_x⁴ + k_y⁴) sqrt(2/N); the largest mode has |k| h ≈ 0.35 at
+/// warm; that is why one grid per ground can serve every plant of the process (the runs of a
+/// sweep, copies, threads). Error: of order (h⁴/384) Σ(k_x⁴ + k_y⁴) sqrt(2/N); the largest mode has |k| h ≈ 0.35 at
 /// h = patch_size/16, and the measured error is at most 2.1e-5 of the unit field, ≤ 6e-6 in
 /// μ/μ0 on A–C (test_friction_field.cpp). For scale: μ is held over an RK4 step (≤ 1 mm of
 /// travel), over which μ/μ0 moves by ≈ 6e-3 on C (RMS gradient a·2√2/patch_size): the
 /// interpolation error is three orders below the model's own sampling of μ.
 
 #include <array>
+#include <atomic>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 namespace vfo {
 
@@ -60,7 +64,12 @@ class FrictionField {
   /// @param seed         seed of the mode directions and phases
   /// @throws std::invalid_argument (naming GroundParams.mu_variation or GroundParams.patch_size)
   ///         unless 0 ≤ mu_variation ≤ 1 and patch_size > 0, both finite.
-  FrictionField(double mu_variation, double patch_size, std::uint64_t seed);
+  enum class GridSharing {
+    kShared,   ///< the process's grid for this patch size and seed (see Grid below)
+    kPrivate,  ///< a grid of this field and its copies only
+  };
+  FrictionField(double mu_variation, double patch_size, std::uint64_t seed,
+                GridSharing sharing = GridSharing::kShared);
 
   /// The unit field f(x, y) [-] (global frame, x, y [m]); 0 everywhere on a uniform ground.
   double shape(double x, double y) const noexcept;
@@ -83,11 +92,12 @@ class FrictionField {
   double mu_variation() const noexcept { return amplitude_; }
   bool uniform() const noexcept { return amplitude_ == 0.0; }
   /// Step h of the interpolation grid [m] (0 on a uniform ground).
-  double grid_step() const noexcept { return grid_.step; }
+  double grid_step() const noexcept { return grid_ ? grid_->step : 0.0; }
   /// The grid covers the square [−w, w]² around the origin, w = this [m].
-  double grid_half_width() const noexcept { return grid_.half * grid_.step; }
-  /// Grid cells filled so far (the work done in sampled_factors() beyond interpolation).
-  std::int64_t grid_cells_filled() const noexcept { return grid_.filled; }
+  double grid_half_width() const noexcept { return grid_ ? grid_->half * grid_->step : 0.0; }
+  /// Cells of this field's grid filled so far, by any field sharing it (see Grid below): the
+  /// work done in sampled_factors() beyond interpolation.
+  std::int64_t grid_cells_filled() const noexcept { return grid_ ? grid_->filled.load() : 0; }
 
   static constexpr int kGridPerPatch = 16;  ///< grid steps per patch_size
   static constexpr int kGridMaxHalf = 512;  ///< at most 2·512 cells per side (≈ 135 MB of address space, mapped on use)
@@ -111,32 +121,37 @@ class FrictionField {
     void* data = nullptr;
     std::size_t bytes = 0;
   };
-  // The lazily filled grid. A copy starts empty: a cell's polynomial depends on its index only,
-  // so it refills to the same bits.
+  // The lazily filled grid, one per (patch_size, seed) in the process: every field of that
+  // patch size and seed (every plant on that ground, their copies, the runs of a sweep one after
+  // the other) shares it, so a cell is filled once per process. A cell's polynomial depends on its
+  // index only, so sharing changes no value. Fills are serialised by a spin lock and published
+  // by a release store of the cell's mark (c[0][0]); samples read the mark with acquire.
   struct Grid {
-    Grid() = default;
-    Grid(const Grid& other) { reserve(other.step, other.half); }
-    Grid& operator=(const Grid& other) {
-      if (this != &other) reserve(other.step, other.half);
-      return *this;
-    }
-    Grid(Grid&&) noexcept = default;
-    Grid& operator=(Grid&&) noexcept = default;
-    void reserve(double grid_step, int half_cells);  // all cells empty
+    Grid(double grid_step, int half_cells);
+    Grid(const Grid&) = delete;
+    Grid& operator=(const Grid&) = delete;
 
     double step = 0.0;       // h [m]
     double inv_step = 0.0;   // 1/h [1/m]
     int half = 0;            // cells −half..half−1 per side
     int side = 0;            // 2 half cells per side
-    std::int64_t filled = 0;
+    std::atomic<std::int64_t> filled{0};
+    std::atomic_flag lock = ATOMIC_FLAG_INIT;
     Mapping memory;          // side² cells; an all-zero c[0][0] marks a cell not yet filled
-    Cell* cells = nullptr;   // into memory; nullptr: no grid (uniform, or the mapping failed)
+    Cell* cells = nullptr;   // into memory; nullptr: no grid (the mapping failed)
   };
+  // The process's grid for (patch_size, seed); the last few stay alive between plants.
+  static std::shared_ptr<Grid> shared_grid(double patch_size, std::uint64_t seed);
+  static std::shared_ptr<Grid> make_grid(double patch_size);
 
   // f, f_x h, f_y h, f_xy h² at the grid node (i, j) (node i at x = (i − half) h), from the modes.
   void node_values(int i, int j, double (&out)[4]) const noexcept;
   void fill_cell(std::size_t k, int i, int j) noexcept;  // cell k, lower-left node (i, j)
-  static bool is_empty(const Cell& cell) noexcept;
+  static bool is_empty(const Cell& cell) noexcept {
+    double mark;
+    __atomic_load(&cell.c[0][0], &mark, __ATOMIC_ACQUIRE);  // pairs with fill_cell's release store
+    return mark == 0.0 && !std::signbit(mark);              // +0: never filled (a filled +0 is stored as −0)
+  }
 
   // Mode wave vectors and phases, stored as separate arrays so that the per-mode cosines are
   // independent lanes the compiler can vectorise.
@@ -144,7 +159,7 @@ class FrictionField {
   std::array<double, kModes> ky_{};     // [rad/m]
   std::array<double, kModes> phase_{};  // [rad]
   double amplitude_ = 0.0;  // a [-]
-  Grid grid_;
+  std::shared_ptr<Grid> grid_;  // null on a uniform ground
 };
 
 }  // namespace vfo
