@@ -116,13 +116,24 @@ screenshot: install
 	@echo "written results/rerun_view.png"
 
 # Benchmarks (not tests: nothing fails on speed); writes bench/results.json and bench/RESULTS.md.
-# BENCH_BEFORE=path/to/vfo_bench of a reference build adds the plant and experiment speed-ups.
+# The plant and experiment speed-ups are measured against the same benchmarks of an older commit
+# (BENCH_BASE, issue 13's reference), built beside from this repository's history (git archive:
+# nothing is downloaded) into build/bench-base; BENCH_BEFORE=path/to/vfo_bench uses another
+# build instead, BENCH_BEFORE=none leaves those rows out (e.g. a shallow clone).
+BENCH_BASE ?= 9739f1e
+BENCH_BEFORE ?= build/bench-base/build/bench/vfo_bench
 bench: install
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake -S . -B $(CPP_BUILD) -G Ninja -DVFO_BUILD_TESTS=ON -DVFO_BUILD_BENCHMARKS=ON \
 	  -DPython_EXECUTABLE=$(CURDIR)/$(PY) -DCMAKE_BUILD_TYPE=Release
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build $(CPP_BUILD) -j2 --target vfo_bench vfo-station vfo-robot-sim vfo_lcm_peer vfo_lcm_echo
+	if [ "$(BENCH_BEFORE)" = build/bench-base/build/bench/vfo_bench ] && [ ! -x $(BENCH_BEFORE) ]; then \
+	  rm -rf build/bench-base && mkdir -p build/bench-base/src && \
+	  git archive $(BENCH_BASE) | tar -x -C build/bench-base/src && \
+	  PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake -S build/bench-base/src -B build/bench-base/build -G Ninja \
+	    -DVFO_BUILD_TESTS=OFF -DVFO_BUILD_BENCHMARKS=ON -DPython_EXECUTABLE=$(CURDIR)/$(PY) -DCMAKE_BUILD_TYPE=Release && \
+	  PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build build/bench-base/build -j2 --target vfo_bench; fi
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) bench/run_all.py --cpp-bench $(CPP_BUILD)/bench/vfo_bench \
-	  $(if $(BENCH_BEFORE),--before-bench $(BENCH_BEFORE))
+	  $(if $(filter-out none,$(BENCH_BEFORE)),--before-bench $(BENCH_BEFORE))
 
 clean:
 	rm -rf build $(VENV) results

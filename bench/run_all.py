@@ -20,6 +20,7 @@ import json
 import os
 import platform
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -107,6 +108,26 @@ def _cpp(cpp_bench: Path, quick: bool, bench_filter: str | None = None) -> tuple
     return out, data.get("context", {})
 
 
+def _alternate(before_bench: Path, cpp_bench: Path, quick: bool, rounds: int = 3) -> tuple[dict, dict]:
+    """The before/after benchmarks (BEFORE_FILTER) of the two builds in alternation, `rounds` times
+    each (before, after, before, …): a change of load then hits both sides, not one. Returns, per
+    build, each benchmark's median over the rounds of its CPU-time medians."""
+    runs: dict[str, list[dict[str, dict[str, float]]]] = {"before": [], "after": []}
+    for _ in range(1 if quick else rounds):
+        runs["before"].append(_cpp(before_bench, quick, BEFORE_FILTER)[0])
+        runs["after"].append(_cpp(cpp_bench, quick, BEFORE_FILTER)[0])
+    out: dict[str, dict[str, dict[str, float]]] = {}
+    for side, results in runs.items():
+        merged: dict[str, dict[str, float]] = {}
+        for name in results[0]:
+            values = [r[name]["cpu_median_ns"] for r in results if "cpu_median_ns" in r.get(name, {})]
+            if values:
+                merged[name] = {"cpu_median_ns": statistics.median(values), "rounds": len(values),
+                                "cpu_medians_ns": values}
+        out[side] = merged
+    return out["before"], out["after"]
+
+
 def _python(name: str, quick: bool) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / f"{name}.json"
@@ -151,7 +172,7 @@ BEFORE_FILTER = "VfoLaw|Mtv3Plant_advance|PaperExperiment|TrackingLoop_step"
 
 
 def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]],
-            py: dict[str, dict[str, Any]]) -> list[dict[str, Any]]:
+            py: dict[str, dict[str, Any]], after: dict[str, dict[str, float]] | None = None) -> list[dict[str, Any]]:
     """One row per target: figure, its floor (what and its time), the figure's time, ratio, target,
     met. Times are CPU-time medians [ns] for C++ and wall times [s] for the sweeps."""
     cpu = lambda d, name: d.get(name, {}).get("cpu_median_ns")  # noqa: E731
@@ -173,9 +194,10 @@ def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]
             "(`BM_TrackingLoop_floor`)", floor, loop, loop / floor, "≤ 1.25×", loop / floor <= 1.25)
     for name, label in [(f"BM_Mtv3Plant_advance_1ms/{g}", f"`Mtv3Plant` 1 ms step, ground {g}") for g in ("A", "B", "C", "A_uniform")] + \
             [(f"BM_PaperExperiment_90s/{g}", f"90 s paper experiment, ground {g}") for g in "ABC"]:
-        b, a = cpu(before, name), cpu(cpp, name)
+        b, a = cpu(before, name), cpu(after or cpp, name)
         if b and a:
-            add(label, "the same benchmark of the code before (--before-bench)", b, a, b / a, "≥ 2× faster", b / a >= 2.0)
+            add(label, "the same benchmark of the code before (--before-bench), the two builds run in alternation",
+                b, a, b / a, "≥ 2× faster", b / a >= 2.0)
     sw = py.get("bench_sweep", {})
     if "single_worker_runs_per_s" in sw:
         ideal = sw["runs"] / (2.0 * sw["single_worker_runs_per_s"])  # [s] at twice the single-worker rate
@@ -403,10 +425,11 @@ def main() -> int:
     cpp, context = _cpp(cpp_bench, args.quick)
     machine["benchmark_library_build_type"] = context.get("library_build_type", "?")
     before: dict[str, dict[str, float]] = {}
+    after: dict[str, dict[str, float]] = {}
     if args.before_bench:
-        before, _ = _cpp(Path(args.before_bench), args.quick, BEFORE_FILTER)
+        before, after = _alternate(Path(args.before_bench), cpp_bench, args.quick)
     py = {name: _python(name, args.quick) for name in PY_BENCHES}
-    ratios = _ratios(cpp, before, py)
+    ratios = _ratios(cpp, before, py, after)
     lcm: dict[str, Any] = {}
     if not args.skip_lcm:
         bin_dir = Path(args.lcm_bin_dir) if args.lcm_bin_dir else cpp_bench.parent.parent / "cpp" / "apps"
@@ -426,6 +449,7 @@ def main() -> int:
     results = {"machine": machine, "command": cmd, "cpp": cpp, "python": py, "targets": targets, "ratios": ratios}
     if before:
         results["cpp_before"] = before
+        results["cpp_after_alternated"] = after
     if lcm:
         results["lcm"] = lcm
         results["lcm_rtt"] = lcm_rtt
