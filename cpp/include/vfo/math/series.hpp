@@ -16,10 +16,14 @@ namespace vfo {
 ///  - n > 19: 1/n, where e^{−2n} < 2^−54 leaves the formula above exactly 1/n.
 inline double tanh_ratio_of_square(double m) noexcept {
   if (m < 9.0) {
-    const double num = 1.0 + m * (0.14666666666666667 + m * (0.0052173913043478265 + m * (6.625258799171843e-05 +
-                       m * (3.2286836253274086e-07 + m * (5.179706350792634e-10 + m * 1.264885555749117e-13)))));
-    const double den = 1.0 + m * (0.48 + m * (0.03188405797101449 + m * (0.0006625258799171842 +
-                       m * (5.230467473030402e-06 + m * (1.5193805295658393e-08 + m * 1.1510458557316966e-11)))));
+    // Estrin's scheme (pairs, then powers m², m⁴): half the dependent steps of Horner's, and this
+    // sits on the plant step's critical path.
+    const double m2 = m * m;
+    const double m4 = m2 * m2;
+    const double num = ((1.0 + 0.14666666666666667 * m) + m2 * (0.0052173913043478265 + 6.625258799171843e-05 * m)) +
+                       m4 * ((3.2286836253274086e-07 + 5.179706350792634e-10 * m) + m2 * 1.264885555749117e-13);
+    const double den = ((1.0 + 0.48 * m) + m2 * (0.03188405797101449 + 0.0006625258799171842 * m)) +
+                       m4 * ((5.230467473030402e-06 + 1.5193805295658393e-08 * m) + m2 * 1.1510458557316966e-11);
     return num / den;
   }
   const double n = std::sqrt(m);
