@@ -47,6 +47,8 @@ void bind_plant(py::module_& m) {
       .field("mu_variation", &GroundParams::mu_variation, "[-] relative RMS of the friction field")
       .field("patch_size", &GroundParams::patch_size, "[m] friction patch size")
       .field("field_seed", &GroundParams::field_seed, "seed of the friction field")
+      .field("field_grid", &GroundParams::field_grid,
+             "sample the friction field from its interpolation grid (False: the exact mode sums)")
       .validator([](const GroundParams& g) { Mtv3Plant(Mtv3Params{}, g); })
       .done();
   m.def("ground_preset", &ground_preset, py::arg("name"),

@@ -1344,13 +1344,13 @@ class GroundParams:
     """
     Wheel-ground friction (regularised Coulomb).
     """
-    _fields: typing.ClassVar[tuple] = ('name', 'mu', 'creep_longitudinal', 'creep_lateral', 'support_mu', 'support_creep', 'mu_variation', 'patch_size', 'field_seed')
+    _fields: typing.ClassVar[tuple] = ('name', 'mu', 'creep_longitudinal', 'creep_lateral', 'support_mu', 'support_creep', 'mu_variation', 'patch_size', 'field_seed', 'field_grid')
     name: str
     def __copy__(self) -> GroundParams:
         ...
     def __deepcopy__(self, memo: dict) -> GroundParams:
         ...
-    def __init__(self, *, name: typing.Any = ..., mu: float = ..., creep_longitudinal: float = ..., creep_lateral: float = ..., support_mu: float = ..., support_creep: float = ..., mu_variation: float = ..., patch_size: float = ..., field_seed: int = ...) -> None:
+    def __init__(self, *, name: typing.Any = ..., mu: float = ..., creep_longitudinal: float = ..., creep_lateral: float = ..., support_mu: float = ..., support_creep: float = ..., mu_variation: float = ..., patch_size: float = ..., field_seed: int = ..., field_grid: bool = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1369,6 +1369,14 @@ class GroundParams:
         """
     @creep_longitudinal.setter
     def creep_longitudinal(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def field_grid(self) -> bool:
+        """
+        sample the friction field from its interpolation grid (False: the exact mode sums)
+        """
+    @field_grid.setter
+    def field_grid(self, arg0: bool) -> None:
         ...
     @property
     def field_seed(self) -> int:

@@ -230,6 +230,8 @@ template <typename V> void visit(V& v, GroundParams& p) {
   v("patch_size", p.patch_size, "m", "size of the friction patches",
     open_closed(0.0, 1e3, "> 0; patches beyond 1 km are one uniform ground"));
   v("field_seed", p.field_seed, "-", "seed of the friction field's realisation");
+  v("field_grid", p.field_grid, "-",
+    "sample the friction field from its interpolation grid (false: the exact sum of modes, to check the grid)");
 }
 
 template <typename V> void visit(V& v, VisionSensorParams& p) {

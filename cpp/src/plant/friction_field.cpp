@@ -50,7 +50,8 @@ FrictionField::FrictionField(double mu_variation, double patch_size, std::uint64
     phase_[i] = kTwoPi * uniform01(state);
   }
   if (amplitude_ > 0.0) {
-    grid_ = sharing == GridSharing::kShared ? shared_grid(patch_size, seed) : make_grid(patch_size);
+    if (sharing == GridSharing::kShared) grid_ = shared_grid(patch_size, seed);
+    if (sharing == GridSharing::kPrivate) grid_ = make_grid(patch_size);
   }
 }
 

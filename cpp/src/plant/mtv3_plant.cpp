@@ -75,7 +75,8 @@ Mtv3Plant::Mtv3Plant(const Mtv3Params& params, const GroundParams& ground) : par
 
 void Mtv3Plant::set_ground(const GroundParams& ground) {
   validate(ground);
-  field_ = FrictionField(ground.mu_variation, ground.patch_size, ground.field_seed);
+  field_ = FrictionField(ground.mu_variation, ground.patch_size, ground.field_seed,
+                         ground.field_grid ? FrictionField::GridSharing::kShared : FrictionField::GridSharing::kNone);
   ground_ = ground;
   {
     const Mtv3Params& p = params_;

@@ -20,6 +20,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "vfo/config/experiment_config.hpp"
 #include "vfo/sim/experiment.hpp"
@@ -131,6 +132,38 @@ TEST(ExperimentCalibration, GroundCSkidsMost) {
   expect_common("C", f);
   EXPECT_GT(f.lateral_mean, figures_of(trace_of("A")).lateral_mean + 0.03);
   EXPECT_GT(f.lateral_peak, figures_of(trace_of("B")).lateral_peak + 0.1);
+}
+
+// The plant samples the friction field from an interpolation grid (friction_field.hpp); with
+// [ground] field_grid = false it sums the modes exactly. Every figure of the paper experiment on
+// A, B and C is the same to 3 significant digits both ways (the interpolation moves μ by < 6e-6
+// of μ0), and the grid is what makes the run faster.
+TEST(ExperimentCalibration, GridSampledFieldGivesTheExactFieldsFiguresToThreeDigits) {
+  const auto same_to_3_digits = [](double a, double b) {
+    const double scale = std::max(std::abs(a), std::abs(b));
+    return a == b || std::abs(a - b) <= 0.5 * std::pow(10.0, std::floor(std::log10(scale)) - 2);
+  };
+  for (const char* ground : {"A", "B", "C"}) {
+    ExperimentConfig config = paper_experiment_config();
+    config.experiment.ground = ground_preset(ground);
+    ASSERT_TRUE(config.experiment.ground.field_grid);  // the default
+    config.experiment.ground.field_grid = false;
+    const Figures exact = figures_of(run_experiment(make_trajectory(config.trajectory), config.experiment, kSeed));
+    const Figures grid = figures_of(trace_of(ground));
+    const std::pair<const char*, std::pair<double, double>> pairs[] = {
+        {"lateral mean", {grid.lateral_mean, exact.lateral_mean}},
+        {"lateral peak", {grid.lateral_peak, exact.lateral_peak}},
+        {"longitudinal mean", {grid.longitudinal_mean, exact.longitudinal_mean}},
+        {"max |e_theta|", {grid.max_e_theta, exact.max_e_theta}},
+        {"RMS OFF", {grid.rms_off, exact.rms_off}},
+        {"RMS ON", {grid.rms_on, exact.rms_on}},
+        {"max |e*|", {grid.max_e_norm, exact.max_e_norm}}};
+    for (const auto& [what, values] : pairs) {
+      EXPECT_TRUE(same_to_3_digits(values.first, values.second))
+          << ground << " " << what << ": grid " << values.first << ", exact " << values.second;
+    }
+    EXPECT_NE(grid.rms_on, exact.rms_on) << ground << ": the two must be different computations";
+  }
 }
 
 // C has the strongest transients, so it is the most sensitive to any nondeterminism.

@@ -67,6 +67,7 @@ class FrictionField {
   enum class GridSharing {
     kShared,   ///< the process's grid for this patch size and seed (see Grid below)
     kPrivate,  ///< a grid of this field and its copies only
+    kNone,     ///< no grid: sampled_factors() is factors(), the exact sums
   };
   FrictionField(double mu_variation, double patch_size, std::uint64_t seed,
                 GridSharing sharing = GridSharing::kShared);

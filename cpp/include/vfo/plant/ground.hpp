@@ -40,6 +40,7 @@ struct GroundParams {
   double mu_variation = 0.0;            // [-] relative RMS of μ and support_mu over the ground, in [0, 1]; 0 = uniform
   double patch_size = 0.2;              // [m] size of the friction patches (2× the Gaussian correlation length of the field)
   std::uint64_t field_seed = 1;         // [-] seed of the friction field's realisation
+  bool field_grid = true;               // the plant samples the field from its interpolation grid (false: the exact mode sums at every step; for checking the grid)
 };
 
 /// Returns the preset "A", "B", "C" or "adhesive"; the values and the open-loop skid they
