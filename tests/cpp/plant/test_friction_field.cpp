@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace vfo {
@@ -206,6 +207,36 @@ TEST(FrictionField, SampledFactorsDoNotDependOnTheOrderOfVisitsOrOnSharing) {
   forward.factors({0.1, far, 0.2}, {0.0, 0.3, -0.1}, exact);
   for (int p = 0; p < 3; ++p) EXPECT_EQ(out[p], exact[p]);
   EXPECT_EQ(FrictionField().sampled_factor(0.3, 0.4), 1.0);
+}
+
+// Two threads filling one shared grid at the same time (their own fields, same ground, opposite
+// orders) sample what a private grid samples, bit for bit, and each cell is filled once.
+TEST(FrictionField, ThreadsSharingAGridSampleThePrivateGridsBits) {
+  constexpr int kPoints = 20000;
+  std::vector<double> xs(kPoints), ys(kPoints), expected(kPoints);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  FrictionField reference(0.3, 0.13, 55555, FrictionField::GridSharing::kPrivate);
+  for (int i = 0; i < kPoints; ++i) {
+    xs[i] = coordinate(rng);
+    ys[i] = coordinate(rng);
+    expected[i] = reference.sampled_factor(xs[i], ys[i]);
+  }
+  std::vector<double> forward(kPoints), backward(kPoints);
+  std::thread a([&] {
+    FrictionField field(0.3, 0.13, 55555);
+    for (int i = 0; i < kPoints; ++i) forward[i] = field.sampled_factor(xs[i], ys[i]);
+  });
+  std::thread b([&] {
+    FrictionField field(0.3, 0.13, 55555);
+    for (int i = kPoints - 1; i >= 0; --i) backward[i] = field.sampled_factor(xs[i], ys[i]);
+  });
+  a.join();
+  b.join();
+  int differing = 0;
+  for (int i = 0; i < kPoints; ++i) differing += (forward[i] != expected[i]) + (backward[i] != expected[i]);
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(FrictionField(0.3, 0.13, 55555).grid_cells_filled(), reference.grid_cells_filled());
 }
 
 // With a = 1 the raw 1 + f dips below 0.1 on ≈ 18 % of the area (f < −0.9); μ must not.
