@@ -177,10 +177,16 @@ def _figure(summary: Sequence[Mapping[str, Any]], ground: str, path: Path) -> No
         ax.set_xticks(x, trackers)
         ax.set_title(name.replace("_", " "))
         ax.set_yscale("log")
+        if any(e["rms_e_mean"] > LOST_RMS for e in entries if e["trajectory"] == name):
+            ax.axhline(LOST_RMS * 1e3, color="tab:red", lw=0.9, ls="--",
+                       label=f"path lost above ({LOST_RMS * 1e3:.0f} mm)")
         ax.grid(axis="y", which="both", alpha=0.3)
     axes[0][0].set_ylabel("RMS ‖e*‖ [mm] (log)")
-    handles, labels = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=9, frameon=False)
+    legend: dict[str, Any] = {}
+    for ax in axes[0]:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            legend.setdefault(label, handle)
+    fig.legend(list(legend.values()), list(legend), loc="lower center", ncol=len(legend), fontsize=9, frameon=False)
     fig.suptitle(f"ground {ground}: RMS position error per tracker, mean ± std over seeds")
     fig.tight_layout(rect=(0.0, 0.07, 1.0, 1.0))
     with atomic.atomic_path(path) as tmp:
