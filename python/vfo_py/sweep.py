@@ -45,13 +45,15 @@ import csv
 import itertools
 import multiprocessing
 import sys
-from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor, as_completed
+import time
+from concurrent.futures import FIRST_COMPLETED, Executor, ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures import wait as futures_wait
 from pathlib import Path
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Callable, Iterator, Mapping, Sequence
 
 from vfo_py import atomic, metrics
 
-__all__ = ["load_spec", "expand", "summary_row", "map_parallel", "run_sweep", "write_csv", "write_configs", "format_table", "main"]
+__all__ = ["load_spec", "expand", "summary_row", "ChunkPlan", "map_parallel", "run_sweep", "write_csv", "write_configs", "format_table", "main"]
 
 #: metrics.on_off keys kept in a row (``settle`` is the spec's, the same for every row).
 SUMMARY_KEYS = ("settle", "rms_on", "rms_off", "ratio", "max_on", "max_off", "ratio_max", "n_on", "n_off")
@@ -186,15 +188,17 @@ def _run_one(base: str | None, seed: int, ground: str, overrides: Mapping[str, A
     return {**summary_row(trace, settle=settle), CONFIG_KEY: trace.meta["config"]}
 
 
-def _run_batch(fn: Callable[..., Any], jobs: Sequence[Sequence[Any]]) -> list[Any]:
-    # One task of several calls; an exception is returned in its call's place, not raised.
+def _run_batch(fn: Callable[..., Any], jobs: Sequence[Sequence[Any]]) -> tuple[list[Any], float]:
+    # One task of several calls; an exception is returned in its call's place, not raised. Also
+    # returns the seconds the calls took in the worker (for ChunkPlan.record: no queueing, no transfer).
     out: list[Any] = []
+    started = time.perf_counter()
     for job in jobs:
         try:
             out.append(fn(*job))
         except Exception as err:  # noqa: BLE001
             out.append(_Failed(f"{type(err).__name__}: {err}", err))
-    return out
+    return out, time.perf_counter() - started
 
 
 class _Failed:
@@ -204,6 +208,70 @@ class _Failed:
     def __init__(self, message: str, error: BaseException | None = None):
         self.message = message
         self.error = error
+
+
+#: Work per task once a call's time is known [s], per backend: a task costs the parent (which
+#: shares the cores with the workers) about 0.3 ms of CPU in the process pool and 3-4 ms in Dask
+#: (client, scheduler, transfer: measured on a 2-worker LocalCluster), so either stays near 1 %
+#: of the workers' time while results still stream back at least twice a second.
+TASK_SECONDS = {"pool": 0.1, "dask": 0.5}
+#: Tasks submitted and not yet finished, per worker: one running and one queued behind it, so a
+#: worker starts its next task without waiting on a round trip through the parent.
+IN_FLIGHT_PER_WORKER = 2
+
+
+class ChunkPlan:
+    """Consecutive index ranges of ``n`` calls for ``workers`` workers, handed out one at a time
+    by :meth:`next` (guided self-scheduling).
+
+    Each chunk is at most ``1 / (share × workers)`` of the calls not yet handed out, so chunks
+    shrink towards the end (down to one call) and the workers finish together; once
+    :meth:`record` has measured calls, a chunk is also at most ``task_seconds`` of work, so long
+    sweeps still stream back. While nothing is measured a chunk is one call: the first tasks
+    time the calls (and warm the workers up) at the cost of a few round trips only.
+    """
+
+    def __init__(self, n: int, workers: int, *, task_seconds: float = TASK_SECONDS["pool"], share: int = 2):
+        if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+            raise ValueError(f"n must be an integer >= 0, got {n!r}")
+        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+            raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
+        if not task_seconds > 0.0:
+            raise ValueError(f"task_seconds must be > 0 [s], got {task_seconds!r}")
+        if isinstance(share, bool) or not isinstance(share, int) or share < 1:
+            raise ValueError(f"share must be an integer >= 1, got {share!r}")
+        self.n = n
+        self.workers = workers
+        self.task_seconds = float(task_seconds)
+        self.share = share
+        self._next = 0
+        self._calls = 0
+        self._seconds = 0.0
+
+    @property
+    def handed_out(self) -> int:
+        """Calls handed out so far."""
+        return self._next
+
+    def next(self) -> range | None:
+        """The next chunk of indices, or None when every call is handed out."""
+        left = self.n - self._next
+        if left <= 0:
+            return None
+        size = -(-left // (self.share * self.workers))  # ceil
+        if self._calls == 0:
+            size = 1
+        elif self._seconds > 0.0:
+            size = min(size, max(1, round(self.task_seconds * self._calls / self._seconds)))
+        chunk = range(self._next, self._next + size)
+        self._next += size
+        return chunk
+
+    def record(self, calls: int, seconds: float) -> None:
+        """``calls`` calls took ``seconds`` of work in a worker (sizes the next chunks)."""
+        if calls > 0 and seconds >= 0.0:
+            self._calls += calls
+            self._seconds += seconds
 
 
 def map_parallel(
@@ -224,11 +292,12 @@ def map_parallel(
 
     Backends: a local process pool (default; ``fn`` must be a module-level function, the workers
     are spawned), threads, or Dask distributed (``scheduler`` address or a ``dask_local``
-    LocalCluster of single-threaded processes; calls go in chunks of about eight per worker, since
-    a scheduler round trip costs about as much as a short run). Results stream back as they
-    finish. With ``failures`` a call that raises leaves None in its place and ``(index, message)``
-    is appended, the others continue; without it the first error is raised. On Ctrl-C the calls
-    not yet finished are cancelled and their places stay None.
+    LocalCluster of single-threaded processes). Calls go in chunks (:class:`ChunkPlan`: the
+    backend's :data:`TASK_SECONDS` of work each, smaller towards the end so the workers finish together),
+    at most :data:`IN_FLIGHT_PER_WORKER` tasks per worker submitted at a time. Results stream back
+    as each chunk finishes. With ``failures`` a call that raises leaves None in its place and
+    ``(index, message)`` is appended, the others continue; without it the first error is raised.
+    On Ctrl-C the calls not yet finished are cancelled and their places stay None.
     """
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
@@ -244,50 +313,175 @@ def map_parallel(
         from vfo_py.progress import ProgressBar
 
         bar = ProgressBar(total=len(args), label=label)
-    client = None
-    pool: Executor
-    chunk = 1
+    backend: _Backend
     if scheduler is not None or dask_local is not None:
-        client = _dask_client(scheduler=scheduler, workers=dask_local)
-        pool = client.get_executor()
-        n_workers = max(1, len(client.scheduler_info().get("workers", {})) or (dask_local or 1))
-        chunk = max(1, len(args) // (8 * n_workers))
-    elif executor == "process":
-        # spawn: no fork of a process that may hold threads; each worker imports vfo_py once.
-        pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+        backend = _DaskBackend(_dask_client(scheduler=scheduler, workers=dask_local), local=dask_local)
     else:
-        pool = ThreadPoolExecutor(max_workers=workers)
-    batches = [list(range(i, min(i + chunk, len(args)))) for i in range(0, len(args), chunk)]
+        backend = _PoolBackend(executor, workers)
+    done = 0
+    stream = _stream(backend, fn, args, ChunkPlan(len(args), backend.slots(), task_seconds=backend.task_seconds))
     try:
-        with pool:
-            futures = {pool.submit(_run_batch, fn, [args[i] for i in batch]): batch for batch in batches}
-            done = 0
-            try:
-                for future in as_completed(futures):
-                    batch = futures[future]
-                    try:
-                        outcome = future.result()
-                    except Exception as err:  # noqa: BLE001  (a lost worker: its calls are reported)
-                        outcome = [_Failed(f"{type(err).__name__}: {err}", err)] * len(batch)
-                    for i, result in zip(batch, outcome):
-                        if isinstance(result, _Failed):
-                            if failures is None:
-                                raise result.error if result.error is not None else RuntimeError(result.message)
-                            failures.append((i, result.message))
-                        else:
-                            results[i] = result
-                        done += 1
-                        if bar is not None:
-                            bar.update(done, len(args), describe(i) if describe else "")
-            except KeyboardInterrupt:
-                for future in futures:
-                    future.cancel()
+        for chunk, outcome in stream:
+            for i, result in zip(chunk, outcome):
+                if isinstance(result, _Failed):
+                    if failures is None:
+                        raise result.error if result.error is not None else RuntimeError(result.message)
+                    failures.append((i, result.message))
+                else:
+                    results[i] = result
+            done += len(chunk)
+            if bar is not None:
+                bar.update(done, len(args), describe(chunk[-1]) if describe else "")
+    except KeyboardInterrupt:
+        pass
     finally:
+        stream.close()  # cancels the pending tasks
         if bar is not None:
             bar.close()
-        if client is not None:
-            client.close()
+        backend.close()
     return results
+
+
+def _stream(backend: "_Backend", fn: Callable[..., Any], args: Sequence[Sequence[Any]],
+            plan: ChunkPlan) -> Iterator[tuple[range, list[Any]]]:
+    """(chunk, the outcome of each of its calls) as the tasks finish. Keeps up to
+    IN_FLIGHT_PER_WORKER tasks per worker submitted and refills before handing finished chunks
+    back, so the workers never wait on the caller. A task that failed as a whole (a lost worker)
+    gives a _Failed per call of its chunk. On exit (done, an error, Ctrl-C) the tasks still
+    pending are cancelled."""
+    pending: dict[Any, range] = {}
+
+    def refill() -> None:
+        while len(pending) < IN_FLIGHT_PER_WORKER * plan.workers:
+            chunk = plan.next()
+            if chunk is None:
+                return
+            pending[backend.submit(_run_batch, fn, [args[i] for i in chunk])] = chunk
+
+    try:
+        refill()
+        while pending:
+            finished = [(pending.pop(task), outcome) for task, outcome in backend.wait(list(pending))]
+            for chunk, outcome in finished:
+                if not isinstance(outcome, BaseException):
+                    plan.record(len(chunk), outcome[1])
+            plan.workers = backend.slots()
+            refill()
+            for chunk, outcome in finished:
+                if isinstance(outcome, BaseException):
+                    yield chunk, [_Failed(f"{type(outcome).__name__}: {outcome}", outcome)] * len(chunk)
+                else:
+                    yield chunk, outcome[0]
+    finally:
+        backend.cancel(list(pending))
+
+
+class _Backend:
+    """Where map_parallel's tasks run: ``submit`` returns a handle, ``wait`` blocks until at
+    least one of the given handles finished and returns ``(handle, result or exception)`` for
+    the finished ones, ``slots`` is the number of calls that run at once, ``task_seconds`` the
+    work to put in one task."""
+
+    task_seconds: float
+
+    def submit(self, fn: Callable[..., Any], *args: Any) -> Any:
+        raise NotImplementedError
+
+    def wait(self, handles: list[Any]) -> list[tuple[Any, Any]]:
+        raise NotImplementedError
+
+    def slots(self) -> int:
+        raise NotImplementedError
+
+    def cancel(self, handles: list[Any]) -> None:
+        for handle in handles:
+            handle.cancel()
+
+    def close(self) -> None:
+        raise NotImplementedError
+
+
+class _PoolBackend(_Backend):
+    def __init__(self, executor: str, workers: int):
+        self.task_seconds = TASK_SECONDS["pool"]
+        self._workers = workers
+        self._pool: Executor
+        if executor == "process":
+            # spawn: no fork of a process that may hold threads; each worker imports vfo_py once.
+            self._pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+        else:
+            self._pool = ThreadPoolExecutor(max_workers=workers)
+
+    def submit(self, fn: Callable[..., Any], *args: Any) -> Any:
+        return self._pool.submit(fn, *args)
+
+    def wait(self, handles: list[Any]) -> list[tuple[Any, Any]]:
+        done, _ = futures_wait(handles, return_when=FIRST_COMPLETED)
+        out = []
+        for future in done:
+            try:
+                out.append((future, future.result()))
+            except Exception as err:  # noqa: BLE001  (a lost worker: its calls are reported)
+                out.append((future, err))
+        return out
+
+    def slots(self) -> int:
+        return self._workers
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+class _DaskBackend(_Backend):
+    """Futures of a Dask client; results are gathered by the client's event loop as they finish
+    (``as_completed(with_results=True)``), so the caller only picks them up."""
+
+    def __init__(self, client: Any, *, local: int | None):
+        from distributed import as_completed
+
+        self.task_seconds = TASK_SECONDS["dask"]
+        self._client = client
+        self._done = as_completed(loop=client.loop, with_results=True, raise_errors=False)
+        self._slots = local or 0
+        self._checked = -1.0
+        if not self._slots:
+            self._refresh(wait=True)
+
+    def _refresh(self, *, wait: bool = False) -> None:
+        # A running cluster may gain or lose workers: its thread count, at most once a second.
+        now = time.monotonic()
+        if now - self._checked < 1.0:
+            return
+        self._checked = now
+        threads = sum(self._client.nthreads().values())
+        if not threads and wait:
+            self._client.wait_for_workers(1)
+            threads = sum(self._client.nthreads().values())
+        self._slots = max(1, threads)
+
+    def submit(self, fn: Callable[..., Any], *args: Any) -> Any:
+        future = self._client.submit(fn, *args, pure=False)
+        self._done.add(future)
+        return future
+
+    def wait(self, handles: list[Any]) -> list[tuple[Any, Any]]:
+        batch = [next(self._done)]
+        while self._done.has_ready():
+            batch.append(next(self._done))
+        # An erred future comes with (type, exception, traceback), a cancelled one with its exception.
+        return [(f, r[1] if f.status == "error" else r) for f, r in batch]
+
+    def slots(self) -> int:
+        if self._checked >= 0.0:
+            self._refresh()
+        return self._slots
+
+    def cancel(self, handles: list[Any]) -> None:
+        if handles:
+            self._client.cancel(handles)
+
+    def close(self) -> None:
+        self._client.close()
 
 
 def run_sweep(
@@ -345,6 +539,15 @@ def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
     backend.add_argument("--dask-local", type=int, default=None, metavar="N", help="run on a local Dask cluster of N workers")
 
 
+#: Dask settings of the LocalCluster of ``dask_local`` (quieter housekeeping, see _dask_client).
+LOCAL_CLUSTER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "200ms",
+    "distributed.admin.system-monitor.interval": "2s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
 def _dask_client(*, scheduler: str | None, workers: int | None) -> Any:
     """A Dask distributed client: connected to `scheduler`, or to a new LocalCluster of `workers`
     single-threaded processes (the runs hold the GIL for their Python part)."""
@@ -357,8 +560,14 @@ def _dask_client(*, scheduler: str | None, workers: int | None) -> Any:
     # The scheduler serves HTTP (health, metrics) even without a dashboard, by default on
     # 0.0.0.0:8787: an ephemeral loopback port instead (no clash with another cluster, nothing
     # reachable from outside).
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address="127.0.0.1:0", host="127.0.0.1")
+    import dask
+
+    # Fewer housekeeping wake-ups in a cluster we own (its workers inherit this config): the
+    # 10 ms statistical profiler, the 20 ms event-loop tick, the system and memory monitors cost
+    # a worker about 7 % of a run's CPU time and the parent (scheduler) a third of its own.
+    with dask.config.set(LOCAL_CLUSTER_CONFIG):
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address="127.0.0.1:0", host="127.0.0.1")
     client = Client(cluster)
     client.close = _closing_cluster(client.close, cluster)  # type: ignore[method-assign]
     return client

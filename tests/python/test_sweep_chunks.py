@@ -1,0 +1,152 @@
+"""sweep.map_parallel's chunking: ChunkPlan hands out every index once, in order, in chunks
+bounded by the work per task and shrinking to one call at the end; the task stream never has
+more than IN_FLIGHT_PER_WORKER tasks per worker pending and cancels them when closed; results
+and failures land at their own index whatever the chunking; Ctrl-C keeps the finished rows."""
+
+from __future__ import annotations
+
+import math
+import random
+
+import pytest
+
+from vfo_py import sweep
+
+
+def _drain(plan: sweep.ChunkPlan, per_call: float) -> list[range]:
+    chunks = []
+    while (chunk := plan.next()) is not None:
+        chunks.append(chunk)
+        plan.record(len(chunk), per_call * len(chunk))
+    return chunks
+
+
+@pytest.mark.parametrize("n", [0, 1, 7, 200, 1001])
+@pytest.mark.parametrize("workers", [1, 2, 3])
+def test_plan_covers_every_index_exactly_once_in_order(n, workers):
+    chunks = _drain(sweep.ChunkPlan(n, workers, task_seconds=0.1), per_call=0.006)
+    assert [i for c in chunks for i in c] == list(range(n))
+    assert all(len(c) >= 1 for c in chunks)
+
+
+def test_plan_sizes_by_measured_time_and_shrinks_to_single_calls():
+    # 1,000 calls of 6 ms on 2 workers, 0.5 s per task, share 2: nothing measured -> 1 call;
+    # then min(ceil(999 / 4) = 250, round(0.5 / 0.006) = 83) = 83 until ceil(left / 4) < 83
+    # (left = 1000 - 1 - 9 * 83 = 252 -> 63, then 189 -> 48, ...), down to single calls.
+    plan = sweep.ChunkPlan(1000, 2, task_seconds=0.5)
+    sizes = [len(c) for c in _drain(plan, per_call=0.006)]
+    assert sizes[:12] == [1] + [83] * 9 + [63, 48]
+    assert sizes[-4:] == [1, 1, 1, 1]
+    assert all(b <= a for a, b in zip(sizes[1:], sizes[2:]))  # never grows again
+    assert max(sizes) * 0.006 <= 0.5 + 0.006
+    assert sum(sizes) == 1000 and len(sizes) < 40  # far fewer round trips than calls
+
+
+def test_plan_without_a_time_is_guided_only_and_validates():
+    plan = sweep.ChunkPlan(100, 2, task_seconds=0.1)
+    assert len(plan.next()) == 1
+    plan.record(1, 0.0)  # a call too fast to time: no cap from the time
+    assert len(plan.next()) == math.ceil(99 / 4)
+    for bad, message in (({"n": -1, "workers": 2}, "n must be"), ({"n": 3, "workers": 0}, "workers must be"),
+                         ({"n": 3, "workers": 2, "task_seconds": 0.0}, "task_seconds must be"),
+                         ({"n": 3, "workers": 2, "share": 0}, "share must be")):
+        with pytest.raises(ValueError, match=message):
+            sweep.ChunkPlan(**bad)
+
+
+class _FakeBackend(sweep._Backend):
+    """Runs a task when it is submitted and finishes pending tasks in a seeded random order,
+    recording the most tasks ever pending."""
+
+    def __init__(self, slots: int, seed: int = 1):
+        self.task_seconds = 0.05
+        self._slots = slots
+        self._rng = random.Random(seed)
+        self.pending: dict[int, object] = {}
+        self.most_pending = 0
+        self.cancelled: list[int] = []
+        self._next = 0
+
+    def submit(self, fn, *args):
+        handle = self._next
+        self._next += 1
+        self.pending[handle] = fn(*args)
+        self.most_pending = max(self.most_pending, len(self.pending))
+        return handle
+
+    def wait(self, handles):
+        assert sorted(handles) == sorted(self.pending)
+        picked = self._rng.sample(handles, k=self._rng.randint(1, len(handles)))
+        return [(h, self.pending.pop(h)) for h in picked]
+
+    def slots(self):
+        return self._slots
+
+    def cancel(self, handles):
+        self.cancelled.extend(handles)
+
+    def close(self):
+        pass
+
+
+def _square(i: int) -> int:
+    return i * i
+
+
+@pytest.mark.parametrize("slots", [1, 2, 5])
+def test_stream_keeps_in_flight_bounded_and_returns_every_call(slots):
+    backend = _FakeBackend(slots)
+    n = 500
+    plan = sweep.ChunkPlan(n, slots, task_seconds=0.05)
+    seen = {}
+    for chunk, outcome in sweep._stream(backend, _square, [(i,) for i in range(n)], plan):
+        assert len(outcome) == len(chunk)
+        for i, value in zip(chunk, outcome):
+            assert i not in seen
+            seen[i] = value
+    assert seen == {i: i * i for i in range(n)}
+    assert backend.most_pending == sweep.IN_FLIGHT_PER_WORKER * slots  # reached, never exceeded
+    assert backend.cancelled == []
+
+
+def test_stream_cancels_the_pending_tasks_when_closed():
+    backend = _FakeBackend(2)
+    stream = sweep._stream(backend, _square, [(i,) for i in range(100)], sweep.ChunkPlan(100, 2))
+    next(stream)
+    left = sorted(backend.pending)
+    assert left  # tasks still in flight
+    stream.close()
+    assert sorted(backend.cancelled) == left
+
+
+def _fails_on_multiples_of_7(i: int) -> int:
+    if i % 7 == 0:
+        raise ValueError(f"bad call {i}")
+    return 3 * i
+
+
+@pytest.mark.parametrize("task_seconds", [1e-4, 10.0])  # chunks of about one call; chunks from the guide only
+def test_results_and_failures_land_at_their_index_whatever_the_chunking(monkeypatch, task_seconds):
+    monkeypatch.setitem(sweep.TASK_SECONDS, "pool", task_seconds)
+    failures: list[tuple[int, str]] = []
+    out = sweep.map_parallel(_fails_on_multiples_of_7, [(i,) for i in range(300)], workers=3, executor="thread",
+                             progress=False, failures=failures)
+    assert out == [None if i % 7 == 0 else 3 * i for i in range(300)]
+    assert sorted(failures) == [(i, f"ValueError: bad call {i}") for i in range(0, 300, 7)]
+
+
+def test_ctrl_c_keeps_the_finished_chunks(monkeypatch):
+    monkeypatch.setitem(sweep.TASK_SECONDS, "pool", 10.0)
+    finished = []
+
+    def interrupt_after_two_chunks(i: int) -> str:
+        finished.append(i)
+        if len(finished) == 2:
+            raise KeyboardInterrupt  # as a Ctrl-C in the caller's loop
+        return ""
+
+    args = [(i,) for i in range(400)]
+    out = sweep.map_parallel(_square, args, workers=2, executor="thread", describe=interrupt_after_two_chunks)
+    kept = [i for i, v in enumerate(out) if v is not None]
+    assert 0 < len(kept) < len(args)
+    assert all(out[i] == i * i for i in kept)
