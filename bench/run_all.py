@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import datetime as dt
 import json
+import math
 import os
 import platform
 import re
@@ -153,7 +154,7 @@ BEFORE_FILTER = "VfoLaw|Mtv3Plant_advance|PaperExperiment|TrackingLoop_step"
 def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]],
             py: dict[str, dict[str, Any]]) -> list[dict[str, Any]]:
     """One row per target: figure, its floor (what and its time), the figure's time, ratio, target,
-    met. Times are CPU-time medians [ns] for C++ and wall times [s] for the sweeps."""
+    met. Times are CPU-time medians [ns] for C++; the sweeps' are steady-state throughputs [runs/s]."""
     cpu = lambda d, name: d.get(name, {}).get("cpu_median_ns")  # noqa: E731
     rows: list[dict[str, Any]] = []
 
@@ -176,17 +177,27 @@ def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]
         b, a = cpu(before, name), cpu(cpp, name)
         if b and a:
             add(label, "the same benchmark of the code before (--before-bench)", b, a, b / a, "≥ 2× faster", b / a >= 2.0)
+    # The sweeps: steady-state throughputs [runs/s] (start-up and shut-down cancel, shown beside
+    # as the fixed cost of a call), the two sides measured alternately and the median ratio taken.
     sw = py.get("bench_sweep", {})
     if "single_worker_runs_per_s" in sw:
-        ideal = sw["runs"] / (2.0 * sw["single_worker_runs_per_s"])  # [s] at twice the single-worker rate
         eff = sw["process_parallel_efficiency"]
-        add(f"{sw['runs']}-run sweep on 2 workers (process pool)", "2 × the single-worker run rate", ideal,
-            sw["sweep_process_s"], eff, "parallel efficiency ≥ 90 %", eff >= 0.9, unit="s")
+        add(f"{sw['runs']}-run sweep on 2 workers (process pool), steady-state throughput; fixed cost per sweep "
+            f"(start-up, shut-down) {sw.get('process_2_fixed_s', math.nan):.2f} s beside 1 worker's "
+            f"{sw.get('single_worker_fixed_s', math.nan):.2f} s",
+            f"2 × the single-worker rate, same runs and method, alternated (median of {sw.get('reps', 1)}; "
+            f"other load ≤ {sw.get('other_cores_max', math.nan):.1f} cores)", 2.0 * sw["single_worker_runs_per_s"],
+            sw.get("process_2_runs_per_s"), eff, "parallel efficiency ≥ 90 % (throughput)", eff >= 0.9, unit="runs/s")
     dk = py.get("bench_dask", {})
     if "dask_vs_pool_throughput" in dk:
         share = dk["dask_vs_pool_throughput"]
-        add(f"{dk['runs']:,} runs of 20 s on a 2-worker Dask LocalCluster", "the process pool, 2 workers, same runs",
-            dk["pool_2_s"], dk["dask_local_2_s"], share, "≥ 90 % of its throughput", share >= 0.9, unit="s")
+        add(f"{dk['runs']:,} runs of {dk.get('duration_s', 20.0):g} s on a 2-worker Dask LocalCluster, steady-state "
+            f"throughput; fixed cost per sweep {dk.get('dask_local_2_fixed_s', math.nan):.2f} s beside the pool's "
+            f"{dk.get('pool_2_fixed_s', math.nan):.2f} s (whole sweep {dk.get('dask_local_2_s', math.nan):.1f} s vs "
+            f"{dk.get('pool_2_s', math.nan):.1f} s)",
+            f"the process pool, 2 workers, same runs, alternated (median of {dk.get('reps', 1)}; other load ≤ "
+            f"{dk.get('other_cores_max', math.nan):.1f} cores)", dk.get("pool_2_runs_per_s"),
+            dk.get("dask_local_2_runs_per_s"), share, "≥ 90 % of its throughput", share >= 0.9, unit="runs/s")
     return rows
 
 
@@ -201,6 +212,8 @@ def _ratios_markdown(ratios: list[dict[str, Any]], before_bench: str | None, cpu
             return f"{value:.1f} s"
         if unit == "us":
             return f"{value:.1f} µs"
+        if unit == "runs/s":
+            return f"{value:.0f} runs/s"
         return f"{value / 1e6:.2f} ms" if value > 1e6 else f"{value:.1f} ns"
 
     def ratio(r: dict[str, Any]) -> str:
@@ -209,7 +222,8 @@ def _ratios_markdown(ratios: list[dict[str, Any]], before_bench: str | None, cpu
     lines = ["", "## Speed ratios (issue 13)", "",
              f"CPU: {cpu_name}. Each figure and its floor are measured in this one run, side by side; C++ times are "
              "CPU-time medians (the machine is shared: CPU time moves less than wall time with the load), the sweeps "
-             "wall time. Ratio: figure / floor for the law and the loop; before / after for the plant and the "
+             "steady-state throughputs (runs/s from a small and a large sweep on the same backend, so start-up and "
+             "shut-down cancel; their fixed cost is given beside). Ratio: figure / floor for the law and the loop; before / after for the plant and the "
              "experiment; efficiency or throughput share for the sweeps. "
              f"Before: {'`' + before_bench + '`' if before_bench else 'not run (--before-bench)'}.", "",
              "| figure | floor | floor time | figure time | ratio | target | met |", "|---|---|---|---|---|---|---|"]

@@ -1,11 +1,13 @@
 """Helpers of the Python benchmarks: timing with repetitions and medians, the paper experiment's
-frames recorded from Python, the NumPy reference loop (tests/python/reference), JSON output."""
+frames recorded from Python, the NumPy reference loop (tests/python/reference), sweep throughput
+with start-up separated and the machine's other load beside it, JSON output."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import math
+import os
 import statistics
 import sys
 import time
@@ -73,11 +75,47 @@ def record_paper_frames(*, ground: str = "A", seed: int | None = None) -> dict[s
     }
 
 
-def arguments(description: str) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(description=description)
+def arguments(description: str, extra: Callable[[argparse.ArgumentParser], None] | None = None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--json", default=None, help="write the results to this JSON file")
     parser.add_argument("--quick", action="store_true", help="fewer repetitions (smoke run)")
+    if extra is not None:
+        extra(parser)
     return parser.parse_args()
+
+
+def _cpu_snapshot() -> tuple[float, float, float]:
+    # (wall, CPU of this process and its reaped children, busy CPU of the whole machine) [s]
+    t = os.times()
+    with open("/proc/stat", encoding="ascii") as fh:
+        fields = [int(v) for v in fh.readline().split()[1:]]
+    busy = sum(fields) - fields[3] - fields[4]  # all but idle and iowait
+    return time.perf_counter(), t.user + t.system + t.children_user + t.children_system, busy / os.sysconf("SC_CLK_TCK")
+
+
+def timed_sweep(run: Callable[[], int]) -> dict[str, float]:
+    """Wall time of ``run()`` (returns its number of rows), with the CPU the machine spent on
+    other processes meanwhile, in cores (this process and its finished children left out: a
+    pool's or LocalCluster's workers are joined before the sweep returns)."""
+    w0, own0, busy0 = _cpu_snapshot()
+    rows = run()
+    w1, own1, busy1 = _cpu_snapshot()
+    return {"s": w1 - w0, "runs": rows, "other_cores": max(0.0, (busy1 - busy0) - (own1 - own0)) / (w1 - w0)}
+
+
+def steady_rate(small: dict[str, float], large: dict[str, float]) -> dict[str, float]:
+    """Steady-state throughput [runs/s] from a small and a large sweep on the same backend,
+    ``(N_large - N_small) / (T_large - T_small)``: the fixed cost of a call (pool or cluster
+    start-up, the workers' imports, the last tasks' imbalance, shut-down) cancels. ``fixed_s`` is
+    that cost, ``T_small - N_small / rate``; ``other_cores`` the larger of the two measurements'."""
+    dt = large["s"] - small["s"]
+    rate = (large["runs"] - small["runs"]) / dt if dt > 0 else math.inf
+    return {"runs_per_s": rate, "fixed_s": small["s"] - small["runs"] / rate, "large_s": large["s"],
+            "other_cores": max(small["other_cores"], large["other_cores"])}
+
+
+def median_of(reps: list[dict[str, float]], key: str) -> float:
+    return statistics.median(r[key] for r in reps)
 
 
 def emit(results: dict[str, Any], path: str | None) -> None:

@@ -1,47 +1,77 @@
-"""Sweep throughput: the local process pool vs a 2-worker Dask LocalCluster on the same machine,
-1,000 runs of 20 s each (seeds × grounds; --quick: 60), and the pool's parallel efficiency
-against one worker.
+"""Sweep throughput: a 2-worker Dask LocalCluster vs the local process pool (2 workers) on the
+same machine, 999 runs of 20 s each (seeds × grounds A–C; --duration for shorter runs; --quick:
+300 runs, one repetition).
 
-    python bench/python/bench_dask.py [--json out.json] [--quick]
+Each backend's steady-state throughput comes from two sweeps of the same runs, a fifth and the
+whole: (N − N/5) / (T_N − T_N/5), so what a call costs beyond its runs (pool or LocalCluster
+start-up, the workers' imports, the last tasks' imbalance, shut-down) cancels; that fixed cost is
+reported beside it (``*_fixed_s``). The two backends are measured alternately, --reps times
+(default 3, the order flipped each time, after an untimed warm-up of each), and the throughput
+ratio is the median of the repetitions' Dask / pool ratios, so a change of the machine's load
+hits both sides. ``other_cores``: CPU the machine's other processes used meanwhile [cores].
+
+    python bench/python/bench_dask.py [--json out.json] [--quick] [--duration 20] [--reps 3]
 """
 
 from __future__ import annotations
 
 import os
-import time
+import statistics
 
-from _common import arguments, emit
+from _common import arguments, emit, median_of, steady_rate, timed_sweep
+
+BACKENDS = {"pool_2": {"workers": 2}, "dask_local_2": {"dask_local": 2}}
 
 
-def spec(runs: int) -> str:
+def spec(runs: int, duration: float) -> str:
     seeds = list(range(1, runs // 3 + 1))
     return (f"[sweep]\nseeds = {seeds}\ngrounds = ['A', 'B', 'C']\n"
-            "[sweep.grid]\n'experiment.duration' = [20.0]\n'experiment.warmup' = [0.0]\n"
-            "'experiment.compensation_on' = [[[10.0, 20.0]]]\n")
+            f"[sweep.grid]\n'experiment.duration' = [{duration!r}]\n'experiment.warmup' = [0.0]\n"
+            f"'experiment.compensation_on' = [[[{duration / 2!r}, {duration!r}]]]\n")
 
 
-def timed(**kwargs) -> tuple[float, int]:
+def _sweep(runs: int, duration: float, backend: dict) -> dict[str, float]:
     from vfo_py import sweep
 
-    started = time.perf_counter()
-    rows = sweep.run_sweep(progress=False, **kwargs)
-    return time.perf_counter() - started, len(rows)
+    text = spec(runs, duration)
+    return timed_sweep(lambda: len(sweep.run_sweep(spec=text, progress=False, **backend)))
 
 
 def main() -> None:
-    args = arguments(__doc__)
-    runs = 60 if args.quick else 1000
-    text = spec(runs)
-    one, n1 = timed(spec=spec(max(30, runs // 10)), workers=1)
-    pool, n = timed(spec=text, workers=2)
-    dask, nd = timed(spec=text, dask_local=2)
-    assert n == nd
-    single_rate = n1 / one
-    emit({
-        "cores": os.cpu_count(), "runs": n, "single_worker_runs_per_s": single_rate,
-        "pool_2_s": pool, "pool_2_runs_per_s": n / pool, "pool_parallel_efficiency": (n / pool) / (2 * single_rate),
-        "dask_local_2_s": dask, "dask_local_2_runs_per_s": nd / dask, "dask_vs_pool_throughput": (nd / dask) / (n / pool),
-    }, args.json)
+    def extra(parser):
+        parser.add_argument("--duration", type=float, default=20.0, help="simulated seconds per run (default 20)")
+        parser.add_argument("--reps", type=int, default=None, help="alternations of the two backends (default 3)")
+
+    args = arguments(__doc__, extra)
+    runs = 300 if args.quick else 999
+    reps = args.reps or (1 if args.quick else 3)
+    import distributed  # noqa: F401  (imported once, outside the timings)
+
+    for backend in BACKENDS.values():  # untimed: page cache, first LocalCluster
+        _sweep(6, args.duration, backend)
+    repetitions = []
+    for r in range(reps):
+        rep: dict = {}
+        for name in (list(BACKENDS) if r % 2 == 0 else list(reversed(BACKENDS))):
+            small = _sweep(runs // 5, args.duration, BACKENDS[name])
+            large = _sweep(runs, args.duration, BACKENDS[name])
+            assert large["runs"] == runs and small["runs"] == runs // 5 // 3 * 3
+            rep[name] = steady_rate(small, large)
+        rep["dask_vs_pool_throughput"] = rep["dask_local_2"]["runs_per_s"] / rep["pool_2"]["runs_per_s"]
+        rep["dask_vs_pool_wall"] = rep["pool_2"]["large_s"] / rep["dask_local_2"]["large_s"]
+        repetitions.append(rep)
+    out = {"cores": os.cpu_count(), "runs": runs, "duration_s": args.duration, "reps": reps,
+           "method": "throughput = (N - N/5) / (T_N - T_N/5), median of alternated repetitions"}
+    for name in BACKENDS:
+        mine = [rep[name] for rep in repetitions]
+        out[f"{name}_runs_per_s"] = median_of(mine, "runs_per_s")
+        out[f"{name}_fixed_s"] = median_of(mine, "fixed_s")
+        out[f"{name}_s"] = median_of(mine, "large_s")
+    out["dask_vs_pool_throughput"] = statistics.median(rep["dask_vs_pool_throughput"] for rep in repetitions)
+    out["dask_vs_pool_wall"] = statistics.median(rep["dask_vs_pool_wall"] for rep in repetitions)
+    out["other_cores_max"] = max(rep[name]["other_cores"] for rep in repetitions for name in BACKENDS)
+    out["repetitions"] = repetitions
+    emit(out, args.json)
 
 
 if __name__ == "__main__":

@@ -1,44 +1,77 @@
-"""200 runs of the 90 s paper experiment with vfo_py.sweep (25 seeds × grounds A, B × four k1),
-on 2 workers, with processes and with threads; and the single-worker run rate of the same sweep
-(one process, a fifth of the runs), the floor of the parallel efficiency of issue 13: 2 workers
-should reach ≥ 90 % of twice it.
+"""The process pool's parallel efficiency (issue 13: 2 workers should reach ≥ 90 % of twice the
+single-worker rate): runs of the 90 s paper experiment (seeds × grounds A, B × four k1; --duration
+for shorter runs) on one worker and on two, and the 200-run sweep's wall time on 2 processes and
+on 2 threads.
 
-    python bench/python/bench_sweep.py [--json out.json] [--quick]
+Each rate is a steady-state throughput from two sweeps on the same backend, a small and a large
+one: (N − n) / (T_N − T_n), so the pool's start-up, the workers' imports, the tail and the
+shut-down cancel the same way for one worker and for two (``*_fixed_s`` is that cost). Same runs
+per worker: one worker 24 and 104 runs, two workers 40 and 200. The two are measured alternately,
+--reps times (default 3, order flipped each time), the efficiency is the median of the
+repetitions' ``rate_2 / (2 × rate_1)``. ``other_cores``: CPU the machine's other processes used
+meanwhile [cores] (on 2 cores, any of it comes straight off the 2-worker rate).
+
+    python bench/python/bench_sweep.py [--json out.json] [--quick (one repetition)] [--duration S] [--reps 3]
 """
 
 from __future__ import annotations
 
 import os
-import time
+import statistics
 
-from _common import arguments, emit
+from _common import arguments, emit, median_of, steady_rate, timed_sweep
+
+#: backend → (its options, seeds of the small sweep, seeds of the large one); 8 runs per seed.
+BACKENDS = {"single_worker": ({"workers": 1}, 3, 13), "process_2": ({"workers": 2}, 5, 25)}
 
 
-def spec(seeds: int) -> dict:
-    return {"sweep": {"seeds": list(range(1, seeds + 1)), "grounds": ["A", "B"], "grid": {"controller.k1": [1.5, 2.0, 2.5, 3.0]}}}
+def spec(seeds: int, duration: float | None) -> dict:
+    grid: dict = {"controller.k1": [1.5, 2.0, 2.5, 3.0]}
+    if duration is not None:
+        grid.update({"experiment.duration": [duration], "experiment.warmup": [0.0],
+                     "experiment.compensation_on": [[[duration / 2, duration]]]})
+    return {"sweep": {"seeds": list(range(1, seeds + 1)), "grounds": ["A", "B"], "grid": grid}}
+
+
+def _sweep(seeds: int, duration: float | None, **backend) -> dict[str, float]:
+    from vfo_py import sweep
+
+    return timed_sweep(lambda: len(sweep.run_sweep(spec=spec(seeds, duration), progress=False, **backend)))
 
 
 def main() -> None:
-    args = arguments(__doc__)
-    from vfo_py import sweep
+    def extra(parser):
+        parser.add_argument("--duration", type=float, default=None, help="simulated seconds per run (default: the 90 s paper experiment)")
+        parser.add_argument("--reps", type=int, default=None, help="alternations of 1 and 2 workers (default 3)")
 
-    seeds = 2 if args.quick else 25
-    results = {"cpus": os.cpu_count(), "workers": 2}
-    for executor in ("process", "thread"):
-        t0 = time.perf_counter()
-        rows = sweep.run_sweep(spec=spec(seeds), workers=2, progress=False, executor=executor)
-        elapsed = time.perf_counter() - t0
-        results["runs"] = len(rows)
-        results[f"sweep_{executor}_s"] = elapsed
-        results[f"sweep_{executor}_per_run_ms"] = elapsed / len(rows) * 1e3
-    # One worker process (pool start-up included, as above), the same kind of runs.
-    t0 = time.perf_counter()
-    single = sweep.run_sweep(spec=spec(max(1, seeds // 5)), workers=1, progress=False)
-    results["single_worker_runs"] = len(single)
-    results["single_worker_runs_per_s"] = len(single) / (time.perf_counter() - t0)
-    results["process_parallel_efficiency"] = (results["runs"] / results["sweep_process_s"]) / (
-        2 * results["single_worker_runs_per_s"])
-    emit(results, args.json)
+    args = arguments(__doc__, extra)
+    reps = args.reps or (1 if args.quick else 3)
+    _sweep(1, args.duration, workers=2)  # untimed: page cache
+    repetitions = []
+    for r in range(reps):
+        rep: dict = {}
+        for name in (list(BACKENDS) if r % 2 == 0 else list(reversed(BACKENDS))):
+            backend, small, large = BACKENDS[name]
+            rep[name] = steady_rate(_sweep(small, args.duration, **backend),
+                                    _sweep(large, args.duration, **backend))
+        rep["efficiency"] = rep["process_2"]["runs_per_s"] / (2 * rep["single_worker"]["runs_per_s"])
+        repetitions.append(rep)
+    seeds = BACKENDS["process_2"][2]
+    thread = _sweep(seeds, args.duration, workers=2, executor="thread")
+    out = {"cpus": os.cpu_count(), "workers": 2, "runs": seeds * 8, "duration_s": args.duration or 90.0, "reps": reps,
+           "method": "rate = (N - n) / (T_N - T_n), median of alternated repetitions"}
+    for name in BACKENDS:
+        mine = [rep[name] for rep in repetitions]
+        out[f"{name}_runs_per_s"] = median_of(mine, "runs_per_s")
+        out[f"{name}_fixed_s"] = median_of(mine, "fixed_s")
+    out["sweep_process_s"] = median_of([rep["process_2"] for rep in repetitions], "large_s")
+    out["sweep_process_per_run_ms"] = out["sweep_process_s"] / out["runs"] * 1e3
+    out["sweep_thread_s"] = thread["s"]
+    out["sweep_thread_per_run_ms"] = thread["s"] / thread["runs"] * 1e3
+    out["process_parallel_efficiency"] = statistics.median(rep["efficiency"] for rep in repetitions)
+    out["other_cores_max"] = max(rep[name]["other_cores"] for rep in repetitions for name in BACKENDS)
+    out["repetitions"] = repetitions
+    emit(out, args.json)
 
 
 if __name__ == "__main__":
