@@ -211,10 +211,13 @@ class _Failed:
 
 
 #: Work per task once a call's time is known [s], per backend: a task costs the parent (which
-#: shares the cores with the workers) about 0.3 ms of CPU in the process pool and 3-4 ms in Dask
-#: (client, scheduler, transfer: measured on a 2-worker LocalCluster), so either stays near 1 %
-#: of the workers' time while results still stream back at least twice a second.
-TASK_SECONDS = {"pool": 0.1, "dask": 0.5}
+#: shares the cores with the workers) about 0.3 ms of CPU in the process pool and 5-8 ms in Dask
+#: (client, scheduler, transfer: measured on a 2-worker LocalCluster), so either stays under 1 %
+#: of the workers' time while results still stream back several times a second.
+TASK_SECONDS = {"pool": 0.1, "dask": 1.0}
+#: The smallest chunk, as a fraction of the backend's TASK_SECONDS: the last chunks need not be
+#: smaller than this for the workers to finish together (within that much work).
+TAIL_FRACTION = 0.05
 #: Tasks submitted and not yet finished, per worker: one running and one queued behind it, so a
 #: worker starts its next task without waiting on a round trip through the parent.
 IN_FLIGHT_PER_WORKER = 2
@@ -225,10 +228,11 @@ class ChunkPlan:
     by :meth:`next` (guided self-scheduling).
 
     Each chunk is at most ``1 / (share × workers)`` of the calls not yet handed out, so chunks
-    shrink towards the end (down to one call) and the workers finish together; once
-    :meth:`record` has measured calls, a chunk is also at most ``task_seconds`` of work, so long
-    sweeps still stream back. While nothing is measured a chunk is one call: the first tasks
-    time the calls (and warm the workers up) at the cost of a few round trips only.
+    shrink towards the end and the workers finish together; once :meth:`record` has measured
+    calls, a chunk is also at most ``task_seconds`` of work (long sweeps still stream back) and at
+    least ``TAIL_FRACTION × task_seconds`` (the tail costs few round trips), never less than one
+    call. While nothing is measured a chunk is one call: the first tasks time the calls (and warm
+    the workers up) at the cost of a few round trips only.
     """
 
     def __init__(self, n: int, workers: int, *, task_seconds: float = TASK_SECONDS["pool"], share: int = 2):
@@ -262,7 +266,10 @@ class ChunkPlan:
         if self._calls == 0:
             size = 1
         elif self._seconds > 0.0:
-            size = min(size, max(1, round(self.task_seconds * self._calls / self._seconds)))
+            per_call = self._seconds / self._calls
+            size = min(max(size, round(TAIL_FRACTION * self.task_seconds / per_call)),
+                       round(self.task_seconds / per_call), left)
+            size = max(1, size)
         chunk = range(self._next, self._next + size)
         self._next += size
         return chunk

@@ -29,17 +29,16 @@ def test_plan_covers_every_index_exactly_once_in_order(n, workers):
     assert all(len(c) >= 1 for c in chunks)
 
 
-def test_plan_sizes_by_measured_time_and_shrinks_to_single_calls():
-    # 1,000 calls of 6 ms on 2 workers, 0.5 s per task, share 2: nothing measured -> 1 call;
-    # then min(ceil(999 / 4) = 250, round(0.5 / 0.006) = 83) = 83 until ceil(left / 4) < 83
-    # (left = 1000 - 1 - 9 * 83 = 252 -> 63, then 189 -> 48, ...), down to single calls.
+def test_plan_sizes_by_measured_time_and_shrinks_towards_the_end():
+    # 1,000 calls of 6 ms on 2 workers, 0.5 s per task, share 2 (ceil(left / 4)): nothing measured
+    # -> 1 call; then min(ceil(999 / 4) = 250, round(0.5 / 0.006) = 83) = 83 nine times (left
+    # 1000 - 1 - 747 = 252), then ceil(left / 4): 63, 48, 36, 27, 20, 15, 11, 8, 6, 5, 4, but never
+    # under round(TAIL_FRACTION 0.05 × 0.5 / 0.006) = 4 calls: 4, 4 (left 9 -> 5 -> 1), and the last call.
     plan = sweep.ChunkPlan(1000, 2, task_seconds=0.5)
     sizes = [len(c) for c in _drain(plan, per_call=0.006)]
-    assert sizes[:12] == [1] + [83] * 9 + [63, 48]
-    assert sizes[-4:] == [1, 1, 1, 1]
-    assert all(b <= a for a, b in zip(sizes[1:], sizes[2:]))  # never grows again
-    assert max(sizes) * 0.006 <= 0.5 + 0.006
-    assert sum(sizes) == 1000 and len(sizes) < 40  # far fewer round trips than calls
+    assert sweep.TAIL_FRACTION == 0.05
+    assert sizes == [1] + [83] * 9 + [63, 48, 36, 27, 20, 15, 11, 8, 6, 5, 4, 4, 4, 1]
+    assert len(sizes) < 30  # far fewer round trips than calls
 
 
 def test_plan_without_a_time_is_guided_only_and_validates():
