@@ -185,8 +185,8 @@ def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]
         add(f"{sw['runs']}-run sweep on 2 workers (process pool), steady-state throughput; fixed cost per sweep "
             f"(start-up, shut-down) {sw.get('process_2_fixed_s', math.nan):.2f} s beside 1 worker's "
             f"{sw.get('single_worker_fixed_s', math.nan):.2f} s",
-            f"2 × the single-worker rate, same runs and method, alternated (median of {sw.get('reps', 1)}; "
-            f"other load ≤ {sw.get('other_cores_max', math.nan):.1f} cores)", 2.0 * sw["single_worker_runs_per_s"],
+            f"2 × the single-worker rate, same runs and method, alternated (median of {sw.get('reps', 1)}"
+            f"{'' if sw.get('quiet', True) else ', not all quiet'}; other load ≤ {sw.get('other_cores_max', math.nan):.2f} cores)", 2.0 * sw["single_worker_runs_per_s"],
             sw.get("process_2_runs_per_s"), eff, "parallel efficiency ≥ 90 % (throughput)", eff >= 0.9, unit="runs/s")
     dk = py.get("bench_dask", {})
     if "dask_vs_pool_throughput" in dk:
@@ -195,8 +195,8 @@ def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]
             f"throughput; fixed cost per sweep {dk.get('dask_local_2_fixed_s', math.nan):.2f} s beside the pool's "
             f"{dk.get('pool_2_fixed_s', math.nan):.2f} s (whole sweep {dk.get('dask_local_2_s', math.nan):.1f} s vs "
             f"{dk.get('pool_2_s', math.nan):.1f} s)",
-            f"the process pool, 2 workers, same runs, alternated (median of {dk.get('reps', 1)}; other load ≤ "
-            f"{dk.get('other_cores_max', math.nan):.1f} cores)", dk.get("pool_2_runs_per_s"),
+            f"the process pool, 2 workers, same runs, alternated (median of {dk.get('reps', 1)}"
+            f"{'' if dk.get('quiet', True) else ', not all quiet'}; other load ≤ {dk.get('other_cores_max', math.nan):.2f} cores)", dk.get("pool_2_runs_per_s"),
             dk.get("dask_local_2_runs_per_s"), share, "≥ 90 % of its throughput", share >= 0.9, unit="runs/s")
     return rows
 

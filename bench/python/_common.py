@@ -118,6 +118,31 @@ def median_of(reps: list[dict[str, float]], key: str) -> float:
     return statistics.median(r[key] for r in reps)
 
 
+def alternated(sides: dict[str, tuple[Callable[[], dict[str, float]], Callable[[], dict[str, float]]]], *,
+               reps: int, quiet_cores: float = 0.25) -> dict[str, Any]:
+    """Repetitions of :func:`steady_rate` for each side (name → its small and large sweep, each a
+    :func:`timed_sweep`), sides measured in A-small, B-small, B-large, A-large order (the order
+    flipped each repetition), so a drift of the machine's load hits both sides alike.
+
+    A repetition during which the machine's other processes used more than ``quiet_cores`` is
+    set aside and another one run, up to twice ``reps`` in all; if fewer than ``reps`` were
+    quiet, all are used. Returns ``{"used": [rep, ...], "loaded": n set aside, "quiet":
+    whether only quiet ones are used}``, each rep ``{side: steady_rate(...)}``.
+    """
+    names = list(sides)
+    quiet, loaded = [], []
+    for attempt in range(2 * reps):
+        if len(quiet) >= reps:
+            break
+        order = names if attempt % 2 == 0 else names[::-1]
+        small = {name: sides[name][0]() for name in order}
+        large = {name: sides[name][1]() for name in reversed(order)}
+        rep = {name: steady_rate(small[name], large[name]) for name in names}
+        (quiet if max(r["other_cores"] for r in rep.values()) <= quiet_cores else loaded).append(rep)
+    enough = len(quiet) >= reps
+    return {"used": quiet if enough else quiet + loaded, "loaded": len(loaded), "quiet": enough}
+
+
 def emit(results: dict[str, Any], path: str | None) -> None:
     for key, value in results.items():
         print(f"{key:>44}: {value}")

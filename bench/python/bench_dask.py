@@ -5,12 +5,14 @@ same machine, 999 runs of 20 s each (seeds × grounds A–C; --duration for shor
 Each backend's steady-state throughput comes from two sweeps of the same runs, a fifth and the
 whole: (N − N/5) / (T_N − T_N/5), so what a call costs beyond its runs (pool or LocalCluster
 start-up, the workers' imports, the last tasks' imbalance, shut-down) cancels; that fixed cost is
-reported beside it (``*_fixed_s``). The two backends are measured alternately, --reps times
-(default 3, the order flipped each time, after an untimed warm-up of each), and the throughput
-ratio is the median of the repetitions' Dask / pool ratios, so a change of the machine's load
-hits both sides. ``other_cores``: CPU the machine's other processes used meanwhile [cores].
+reported beside it (``*_fixed_s``). The two backends are measured alternately (_common.alternated:
+pool-small, Dask-small, Dask-large, pool-large, flipped each time, after an untimed warm-up of
+each), --reps times (default 3), and the throughput ratio is the median of the repetitions'
+Dask / pool ratios. ``other_cores``: CPU the machine's other processes used meanwhile [cores]; a
+repetition with more than --quiet-cores (0.25) of it is set aside and run again (up to 2 × reps;
+``loaded_reps`` counts them, ``quiet`` says whether the figures are from quiet repetitions only).
 
-    python bench/python/bench_dask.py [--json out.json] [--quick] [--duration 20] [--reps 3]
+    python bench/python/bench_dask.py [--json out.json] [--quick] [--duration 20] [--reps 3] [--quiet-cores 0.25]
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ from __future__ import annotations
 import os
 import statistics
 
-from _common import arguments, emit, median_of, steady_rate, timed_sweep
+from _common import alternated, arguments, emit, median_of, timed_sweep
 
 BACKENDS = {"pool_2": {"workers": 2}, "dask_local_2": {"dask_local": 2}}
 
@@ -41,6 +43,7 @@ def main() -> None:
     def extra(parser):
         parser.add_argument("--duration", type=float, default=20.0, help="simulated seconds per run (default 20)")
         parser.add_argument("--reps", type=int, default=None, help="alternations of the two backends (default 3)")
+        parser.add_argument("--quiet-cores", type=float, default=0.25, help="other load above which a repetition is run again")
 
     args = arguments(__doc__, extra)
     runs = 300 if args.quick else 999
@@ -49,18 +52,15 @@ def main() -> None:
 
     for backend in BACKENDS.values():  # untimed: page cache, first LocalCluster
         _sweep(6, args.duration, backend)
-    repetitions = []
-    for r in range(reps):
-        rep: dict = {}
-        for name in (list(BACKENDS) if r % 2 == 0 else list(reversed(BACKENDS))):
-            small = _sweep(runs // 5, args.duration, BACKENDS[name])
-            large = _sweep(runs, args.duration, BACKENDS[name])
-            assert large["runs"] == runs and small["runs"] == runs // 5 // 3 * 3
-            rep[name] = steady_rate(small, large)
+    sides = {name: (lambda b=backend: _sweep(runs // 5, args.duration, b), lambda b=backend: _sweep(runs, args.duration, b))
+             for name, backend in BACKENDS.items()}
+    measured = alternated(sides, reps=reps, quiet_cores=args.quiet_cores)
+    repetitions = measured["used"]
+    for rep in repetitions:
         rep["dask_vs_pool_throughput"] = rep["dask_local_2"]["runs_per_s"] / rep["pool_2"]["runs_per_s"]
         rep["dask_vs_pool_wall"] = rep["pool_2"]["large_s"] / rep["dask_local_2"]["large_s"]
-        repetitions.append(rep)
-    out = {"cores": os.cpu_count(), "runs": runs, "duration_s": args.duration, "reps": reps,
+    out = {"cores": os.cpu_count(), "runs": runs, "duration_s": args.duration, "reps": len(repetitions),
+           "loaded_reps": measured["loaded"], "quiet": measured["quiet"],
            "method": "throughput = (N - N/5) / (T_N - T_N/5), median of alternated repetitions"}
     for name in BACKENDS:
         mine = [rep[name] for rep in repetitions]

@@ -6,12 +6,15 @@ on 2 threads.
 Each rate is a steady-state throughput from two sweeps on the same backend, a small and a large
 one: (N − n) / (T_N − T_n), so the pool's start-up, the workers' imports, the tail and the
 shut-down cancel the same way for one worker and for two (``*_fixed_s`` is that cost). Same runs
-per worker: one worker 24 and 104 runs, two workers 40 and 200. The two are measured alternately,
---reps times (default 3, order flipped each time), the efficiency is the median of the
-repetitions' ``rate_2 / (2 × rate_1)``. ``other_cores``: CPU the machine's other processes used
-meanwhile [cores] (on 2 cores, any of it comes straight off the 2-worker rate).
+per worker: one worker 24 and 104 runs, two workers 40 and 200. The two are measured alternately
+(_common.alternated: one-small, two-small, two-large, one-large, flipped each time), --reps times
+(default 3), the efficiency is the median of the repetitions' ``rate_2 / (2 × rate_1)``.
+``other_cores``: CPU the machine's other processes used meanwhile [cores] (on 2 cores, any of it
+comes straight off the 2-worker rate); a repetition with more than --quiet-cores (0.25) of it is
+set aside and run again (up to 2 × reps; ``loaded_reps``, ``quiet`` as in bench_dask.py).
 
     python bench/python/bench_sweep.py [--json out.json] [--quick (one repetition)] [--duration S] [--reps 3]
+                                       [--quiet-cores 0.25]
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from __future__ import annotations
 import os
 import statistics
 
-from _common import arguments, emit, median_of, steady_rate, timed_sweep
+from _common import alternated, arguments, emit, median_of, timed_sweep
 
 #: backend → (its options, seeds of the small sweep, seeds of the large one); 8 runs per seed.
 BACKENDS = {"single_worker": ({"workers": 1}, 3, 13), "process_2": ({"workers": 2}, 5, 25)}
@@ -43,22 +46,21 @@ def main() -> None:
     def extra(parser):
         parser.add_argument("--duration", type=float, default=None, help="simulated seconds per run (default: the 90 s paper experiment)")
         parser.add_argument("--reps", type=int, default=None, help="alternations of 1 and 2 workers (default 3)")
+        parser.add_argument("--quiet-cores", type=float, default=0.25, help="other load above which a repetition is run again")
 
     args = arguments(__doc__, extra)
     reps = args.reps or (1 if args.quick else 3)
     _sweep(1, args.duration, workers=2)  # untimed: page cache
-    repetitions = []
-    for r in range(reps):
-        rep: dict = {}
-        for name in (list(BACKENDS) if r % 2 == 0 else list(reversed(BACKENDS))):
-            backend, small, large = BACKENDS[name]
-            rep[name] = steady_rate(_sweep(small, args.duration, **backend),
-                                    _sweep(large, args.duration, **backend))
+    sides = {name: (lambda b=backend, n=small: _sweep(n, args.duration, **b), lambda b=backend, n=large: _sweep(n, args.duration, **b))
+             for name, (backend, small, large) in BACKENDS.items()}
+    measured = alternated(sides, reps=reps, quiet_cores=args.quiet_cores)
+    repetitions = measured["used"]
+    for rep in repetitions:
         rep["efficiency"] = rep["process_2"]["runs_per_s"] / (2 * rep["single_worker"]["runs_per_s"])
-        repetitions.append(rep)
     seeds = BACKENDS["process_2"][2]
     thread = _sweep(seeds, args.duration, workers=2, executor="thread")
-    out = {"cpus": os.cpu_count(), "workers": 2, "runs": seeds * 8, "duration_s": args.duration or 90.0, "reps": reps,
+    out = {"cpus": os.cpu_count(), "workers": 2, "runs": seeds * 8, "duration_s": args.duration or 90.0,
+           "reps": len(repetitions), "loaded_reps": measured["loaded"], "quiet": measured["quiet"],
            "method": "rate = (N - n) / (T_N - T_n), median of alternated repetitions"}
     for name in BACKENDS:
         mine = [rep[name] for rep in repetitions]

@@ -198,7 +198,73 @@ def _run_batch(fn: Callable[..., Any], jobs: Sequence[Sequence[Any]]) -> tuple[l
             out.append(fn(*job))
         except Exception as err:  # noqa: BLE001
             out.append(_Failed(f"{type(err).__name__}: {err}", err))
-    return out, time.perf_counter() - started
+    seconds = time.perf_counter() - started
+    return _pack_texts(out), seconds
+
+
+#: A text value of a result dict at least this long [characters] goes back as the lines in which
+#: it differs from the same key's text in the chunk's first result (see _pack_texts).
+PACK_MIN_CHARS = 1024
+
+
+class _Lines:
+    """A text sent as its differences from a reference text of the same number of lines:
+    ``{line index: line}`` (picklable; _unpack_texts rebuilds it exactly)."""
+
+    __slots__ = ("changed",)
+
+    def __init__(self, changed: dict[int, str]):
+        self.changed = changed
+
+
+def _pack_texts(out: list[Any]) -> list[Any]:
+    # The runs of a sweep return their configuration as TOML (about 9 KB, most of a result), and
+    # the configurations of one chunk differ in a few lines (seed, ground, grid keys): send each
+    # long text of a dict result as its changed lines against the first result's, which cuts a
+    # chunk's transfer and unpickling in the parent about tenfold. Other values are left alone.
+    reference: dict[str, list[str]] = {}
+    packed: list[Any] = []
+    for result in out:
+        if isinstance(result, dict):
+            entry = None
+            for key, value in result.items():
+                if not (isinstance(value, str) and len(value) >= PACK_MIN_CHARS):
+                    continue
+                lines = value.split("\n")
+                ref = reference.get(key)
+                if ref is None:
+                    reference[key] = lines
+                elif len(ref) == len(lines):
+                    if entry is None:
+                        entry = dict(result)
+                    entry[key] = _Lines({i: line for i, (line, base) in enumerate(zip(lines, ref)) if line != base})
+            if entry is not None:
+                result = entry
+        packed.append(result)
+    return packed
+
+
+def _unpack_texts(packed: list[Any]) -> list[Any]:
+    # The inverse of _pack_texts: every text bit-identical to the one the worker returned.
+    reference: dict[str, list[str]] = {}
+    out: list[Any] = []
+    for result in packed:
+        if isinstance(result, dict):
+            entry = None
+            for key, value in result.items():
+                if isinstance(value, _Lines):
+                    lines = list(reference[key])
+                    for i, line in value.changed.items():
+                        lines[i] = line
+                    if entry is None:
+                        entry = dict(result)
+                    entry[key] = "\n".join(lines)
+                elif isinstance(value, str) and len(value) >= PACK_MIN_CHARS and key not in reference:
+                    reference[key] = value.split("\n")
+            if entry is not None:
+                result = entry
+        out.append(result)
+    return out
 
 
 class _Failed:
@@ -378,7 +444,7 @@ def _stream(backend: "_Backend", fn: Callable[..., Any], args: Sequence[Sequence
                 if isinstance(outcome, BaseException):
                     yield chunk, [_Failed(f"{type(outcome).__name__}: {outcome}", outcome)] * len(chunk)
                 else:
-                    yield chunk, outcome[0]
+                    yield chunk, _unpack_texts(outcome[0])
     finally:
         backend.cancel(list(pending))
 

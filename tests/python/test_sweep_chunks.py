@@ -6,6 +6,7 @@ and failures land at their own index whatever the chunking; Ctrl-C keeps the fin
 from __future__ import annotations
 
 import math
+import pickle
 import random
 
 import pytest
@@ -149,3 +150,32 @@ def test_ctrl_c_keeps_the_finished_chunks(monkeypatch):
     kept = [i for i, v in enumerate(out) if v is not None]
     assert 0 < len(kept) < len(args)
     assert all(out[i] == i * i for i in kept)
+
+
+def _config_text(seed: int, ground: str, lines: int = 300) -> str:
+    body = [f"key_{i} = {i * 0.25!r}" for i in range(lines)]
+    return "\n".join(["[experiment]", f"seed = {seed}", "[ground]", f"preset = {ground!r}", *body]) + "\n"
+
+
+def test_long_texts_of_a_chunk_go_back_as_changed_lines_and_come_back_identical():
+    results = [
+        {"rms_on": 0.1, sweep.CONFIG_KEY: _config_text(1, "A")},
+        {"rms_on": 0.2, sweep.CONFIG_KEY: _config_text(2, "B")},
+        sweep._Failed("ValueError: bad"),
+        {"rms_on": 0.3, sweep.CONFIG_KEY: _config_text(3, "A", lines=310)},  # other line count: sent whole
+        {"rms_on": 0.4, sweep.CONFIG_KEY: _config_text(1, "A")},  # same as the first: no changed line
+        {"rms_on": 0.5, sweep.CONFIG_KEY: _config_text(4, "C").rstrip("\n") + "\r\n", "short": "x"},
+        42,
+    ]
+    packed = sweep._pack_texts(results)
+    assert isinstance(packed[1][sweep.CONFIG_KEY], sweep._Lines)
+    assert sorted(packed[1][sweep.CONFIG_KEY].changed) == [1, 3]  # the seed and preset lines
+    assert isinstance(packed[3][sweep.CONFIG_KEY], str) and packed[4][sweep.CONFIG_KEY].changed == {}
+    assert results[1][sweep.CONFIG_KEY].startswith("[experiment]")  # the worker's own results untouched
+    unpacked = sweep._unpack_texts(packed)
+    assert unpacked[2] is results[2] and unpacked[6] == 42
+    assert [r for r in unpacked if isinstance(r, dict)] == [r for r in results if isinstance(r, dict)]
+    # A chunk of 20 runs: one whole configuration and 19 of two lines each.
+    chunk = [{"rms_on": 0.1 * i, sweep.CONFIG_KEY: _config_text(i, "ABC"[i % 3])} for i in range(20)]
+    assert len(pickle.dumps(sweep._pack_texts(chunk))) < len(pickle.dumps(chunk)) / 10
+    assert sweep._unpack_texts(pickle.loads(pickle.dumps(sweep._pack_texts(chunk)))) == chunk
