@@ -85,18 +85,31 @@ def arguments(description: str, extra: Callable[[argparse.ArgumentParser], None]
 
 
 def _cpu_snapshot() -> tuple[float, float, float]:
-    # (wall, CPU of this process and its reaped children, busy CPU of the whole machine) [s]
+    # (wall, CPU of this process and its children, busy CPU of the whole machine) [s]: children
+    # still running (a LocalCluster's workers) through psutil, reaped ones through os.times.
     t = os.times()
+    live = 0.0
+    try:
+        import psutil
+
+        for child in psutil.Process().children(recursive=True):
+            try:
+                c = child.cpu_times()
+                live += c.user + c.system + c.children_user + c.children_system
+            except psutil.Error:
+                pass
+    except ImportError:
+        pass
     with open("/proc/stat", encoding="ascii") as fh:
         fields = [int(v) for v in fh.readline().split()[1:]]
     busy = sum(fields) - fields[3] - fields[4]  # all but idle and iowait
-    return time.perf_counter(), t.user + t.system + t.children_user + t.children_system, busy / os.sysconf("SC_CLK_TCK")
+    return time.perf_counter(), t.user + t.system + t.children_user + t.children_system + live, busy / os.sysconf("SC_CLK_TCK")
 
 
 def timed_sweep(run: Callable[[], int]) -> dict[str, float]:
     """Wall time of ``run()`` (returns its number of rows), with the CPU the machine spent on
-    other processes meanwhile, in cores (this process and its finished children left out: a
-    pool's or LocalCluster's workers are joined before the sweep returns)."""
+    other processes meanwhile, in cores (this process and its children, running or joined, left
+    out)."""
     w0, own0, busy0 = _cpu_snapshot()
     rows = run()
     w1, own1, busy1 = _cpu_snapshot()

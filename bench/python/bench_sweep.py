@@ -6,7 +6,8 @@ on 2 threads.
 Each rate is a steady-state throughput from two sweeps on the same backend, a small and a large
 one: (N − n) / (T_N − T_n), so the pool's start-up, the workers' imports, the tail and the
 shut-down cancel the same way for one worker and for two (``*_fixed_s`` is that cost). Same runs
-per worker: one worker 24 and 104 runs, two workers 40 and 200. The two are measured alternately
+per worker: one worker 24 and 104 runs, two workers 40 and 200 (with --duration shorter than 90 s,
+that many times more, so each large sweep still takes about 5 s: the fixed cost varies by tens of ms). The two are measured alternately
 (_common.alternated: one-small, two-small, two-large, one-large, flipped each time), --reps times
 (default 3), the efficiency is the median of the repetitions' ``rate_2 / (2 × rate_1)``.
 ``other_cores``: CPU the machine's other processes used meanwhile [cores] (on 2 cores, any of it
@@ -51,13 +52,15 @@ def main() -> None:
     args = arguments(__doc__, extra)
     reps = args.reps or (1 if args.quick else 3)
     _sweep(1, args.duration, workers=2)  # untimed: page cache
-    sides = {name: (lambda b=backend, n=small: _sweep(n, args.duration, **b), lambda b=backend, n=large: _sweep(n, args.duration, **b))
+    more = max(1, round(90.0 / args.duration)) if args.duration else 1
+    sides = {name: (lambda b=backend, n=small * more: _sweep(n, args.duration, **b),
+                    lambda b=backend, n=large * more: _sweep(n, args.duration, **b))
              for name, (backend, small, large) in BACKENDS.items()}
     measured = alternated(sides, reps=reps, quiet_cores=args.quiet_cores)
     repetitions = measured["used"]
     for rep in repetitions:
         rep["efficiency"] = rep["process_2"]["runs_per_s"] / (2 * rep["single_worker"]["runs_per_s"])
-    seeds = BACKENDS["process_2"][2]
+    seeds = BACKENDS["process_2"][2] * more
     thread = _sweep(seeds, args.duration, workers=2, executor="thread")
     out = {"cpus": os.cpu_count(), "workers": 2, "runs": seeds * 8, "duration_s": args.duration or 90.0,
            "reps": len(repetitions), "loaded_reps": measured["loaded"], "quiet": measured["quiet"],

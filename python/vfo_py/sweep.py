@@ -381,16 +381,21 @@ def map_parallel(
     if dask_local is not None and (isinstance(dask_local, bool) or not isinstance(dask_local, int) or dask_local < 1):
         raise ValueError(f"dask_local must be an integer >= 1, got {dask_local!r}")
     results: list[Any] = [None] * len(args)
+    backend: _Backend
+    if scheduler is not None or dask_local is not None:
+        client = _dask_client(scheduler=scheduler, workers=dask_local)
+        try:
+            backend = _DaskBackend(client, local=dask_local)
+        except BaseException:
+            client.close()
+            raise
+    else:
+        backend = _PoolBackend(executor, workers)
     bar = None
     if progress:
         from vfo_py.progress import ProgressBar
 
         bar = ProgressBar(total=len(args), label=label)
-    backend: _Backend
-    if scheduler is not None or dask_local is not None:
-        backend = _DaskBackend(_dask_client(scheduler=scheduler, workers=dask_local), local=dask_local)
-    else:
-        backend = _PoolBackend(executor, workers)
     done = 0
     stream = _stream(backend, fn, args, ChunkPlan(len(args), backend.slots(), task_seconds=backend.task_seconds))
     try:
