@@ -193,8 +193,8 @@ def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]
         share = dk["dask_vs_pool_throughput"]
         add(f"{dk['runs']:,} runs of {dk.get('duration_s', 20.0):g} s on a 2-worker Dask LocalCluster, steady-state "
             f"throughput; fixed cost per sweep {dk.get('dask_local_2_fixed_s', math.nan):.2f} s beside the pool's "
-            f"{dk.get('pool_2_fixed_s', math.nan):.2f} s (whole sweep {dk.get('dask_local_2_s', math.nan):.1f} s vs "
-            f"{dk.get('pool_2_s', math.nan):.1f} s)",
+            f"{dk.get('pool_2_fixed_s', math.nan):.2f} s (a whole `--dask-local` sweep ≈ {dk.get('dask_local_2_s', math.nan):.1f} s, "
+            f"the pool's {dk.get('pool_2_s', math.nan):.1f} s)",
             f"the process pool, 2 workers, same runs, alternated (median of {dk.get('reps', 1)}"
             f"{'' if dk.get('quiet', True) else ', not all quiet'}; other load ≤ {dk.get('other_cores_max', math.nan):.2f} cores)", dk.get("pool_2_runs_per_s"),
             dk.get("dask_local_2_runs_per_s"), share, "≥ 90 % of its throughput", share >= 0.9, unit="runs/s")
