@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 import pickle
 import random
+import time
 
 import pytest
 
@@ -179,3 +180,21 @@ def test_long_texts_of_a_chunk_go_back_as_changed_lines_and_come_back_identical(
     chunk = [{"rms_on": 0.1 * i, sweep.CONFIG_KEY: _config_text(i, "ABC"[i % 3])} for i in range(20)]
     assert len(pickle.dumps(sweep._pack_texts(chunk))) < len(pickle.dumps(chunk)) / 10
     assert sweep._unpack_texts(pickle.loads(pickle.dumps(sweep._pack_texts(chunk)))) == chunk
+
+
+def test_ctrl_c_on_a_local_cluster_returns_the_finished_chunks_promptly():
+    # The Dask path: the pending futures are cancelled and the cluster closed, without waiting
+    # for the calls not yet run (a builtin function: nothing to import in the workers).
+    finished = []
+
+    def interrupt_after_two_chunks(i: int) -> str:
+        finished.append(i)
+        if len(finished) == 2:
+            raise KeyboardInterrupt
+        return ""
+
+    started = time.monotonic()
+    out = sweep.map_parallel(pow, [(i, 2) for i in range(20000)], dask_local=2, describe=interrupt_after_two_chunks)
+    kept = [i for i, v in enumerate(out) if v is not None]
+    assert 0 < len(kept) < 20000 and all(out[i] == i * i for i in kept)
+    assert time.monotonic() - started < 30.0
