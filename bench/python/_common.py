@@ -1,11 +1,13 @@
 """Helpers of the Python benchmarks: timing with repetitions and medians, the paper experiment's
-frames recorded from Python, the NumPy reference loop (tests/python/reference), JSON output."""
+frames recorded from Python, the NumPy reference loop (tests/python/reference), sweep throughput
+with start-up separated and the machine's other load beside it, JSON output."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import math
+import os
 import statistics
 import sys
 import time
@@ -73,11 +75,85 @@ def record_paper_frames(*, ground: str = "A", seed: int | None = None) -> dict[s
     }
 
 
-def arguments(description: str) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(description=description)
+def arguments(description: str, extra: Callable[[argparse.ArgumentParser], None] | None = None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--json", default=None, help="write the results to this JSON file")
     parser.add_argument("--quick", action="store_true", help="fewer repetitions (smoke run)")
+    if extra is not None:
+        extra(parser)
     return parser.parse_args()
+
+
+def _cpu_snapshot() -> tuple[float, float, float]:
+    # (wall, CPU of this process and its children, busy CPU of the whole machine) [s]: children
+    # still running (a LocalCluster's workers) through psutil, reaped ones through os.times.
+    t = os.times()
+    live = 0.0
+    try:
+        import psutil
+
+        for child in psutil.Process().children(recursive=True):
+            try:
+                c = child.cpu_times()
+                live += c.user + c.system + c.children_user + c.children_system
+            except psutil.Error:
+                pass
+    except ImportError:
+        pass
+    with open("/proc/stat", encoding="ascii") as fh:
+        fields = [int(v) for v in fh.readline().split()[1:]]
+    busy = sum(fields) - fields[3] - fields[4]  # all but idle and iowait
+    return time.perf_counter(), t.user + t.system + t.children_user + t.children_system + live, busy / os.sysconf("SC_CLK_TCK")
+
+
+def timed_sweep(run: Callable[[], int]) -> dict[str, float]:
+    """Wall time of ``run()`` (returns its number of rows), with the CPU the machine spent on
+    other processes meanwhile, in cores (this process and its children, running or joined, left
+    out)."""
+    w0, own0, busy0 = _cpu_snapshot()
+    rows = run()
+    w1, own1, busy1 = _cpu_snapshot()
+    return {"s": w1 - w0, "runs": rows, "other_cores": max(0.0, (busy1 - busy0) - (own1 - own0)) / (w1 - w0)}
+
+
+def steady_rate(small: dict[str, float], large: dict[str, float]) -> dict[str, float]:
+    """Steady-state throughput [runs/s] from a small and a large sweep on the same backend,
+    ``(N_large - N_small) / (T_large - T_small)``: the fixed cost of a call (pool or cluster
+    start-up, the workers' imports, the last tasks' imbalance, shut-down) cancels. ``fixed_s`` is
+    that cost, ``T_small - N_small / rate``; ``other_cores`` the larger of the two measurements'."""
+    dt = large["s"] - small["s"]
+    rate = (large["runs"] - small["runs"]) / dt if dt > 0 else math.inf
+    return {"runs_per_s": rate, "fixed_s": small["s"] - small["runs"] / rate, "large_s": large["s"],
+            "other_cores": max(small["other_cores"], large["other_cores"])}
+
+
+def median_of(reps: list[dict[str, float]], key: str) -> float:
+    return statistics.median(r[key] for r in reps)
+
+
+def alternated(sides: dict[str, tuple[Callable[[], dict[str, float]], Callable[[], dict[str, float]]]], *,
+               reps: int, quiet_cores: float = 0.25) -> dict[str, Any]:
+    """Repetitions of :func:`steady_rate` for each side (name → its small and large sweep, each a
+    :func:`timed_sweep`), sides measured in A-small, B-small, B-large, A-large order (the order
+    flipped each repetition), so a drift of the machine's load hits both sides alike.
+
+    A repetition during which the machine's other processes used more than ``quiet_cores`` is
+    set aside and another one run, up to twice ``reps`` in all; if fewer than ``reps`` were
+    quiet, all are used. Returns ``{"used": [rep, ...], "loaded": n set aside, "quiet":
+    whether only quiet ones are used}``, each rep ``{side: steady_rate(...)}``.
+    """
+    names = list(sides)
+    quiet, loaded = [], []
+    for attempt in range(2 * reps):
+        if len(quiet) >= reps:
+            break
+        order = names if attempt % 2 == 0 else names[::-1]
+        small = {name: sides[name][0]() for name in order}
+        large = {name: sides[name][1]() for name in reversed(order)}
+        rep = {name: steady_rate(small[name], large[name]) for name in names}
+        (quiet if max(r["other_cores"] for r in rep.values()) <= quiet_cores else loaded).append(rep)
+    enough = len(quiet) >= reps
+    return {"used": quiet if enough else quiet + loaded, "loaded": len(loaded), "quiet": enough}
 
 
 def emit(results: dict[str, Any], path: str | None) -> None:
