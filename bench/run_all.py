@@ -196,7 +196,12 @@ def _ratios(cpp: dict[str, dict[str, float]], before: dict[str, dict[str, float]
     for name, label in [(f"BM_Mtv3Plant_advance_1ms/{g}", f"`Mtv3Plant` 1 ms step, ground {g}") for g in ("A", "B", "C", "A_uniform")] + \
             [(f"BM_PaperExperiment_90s/{g}", f"90 s paper experiment, ground {g}") for g in "ABC"]:
         b, a = cpu(before, name), cpu(after or cpp, name)
-        if b and a:
+        if b and a and name.endswith("A_uniform"):
+            # Not a target: ground A with its friction field switched off, to show the step
+            # without the field (the grid's share of the speed-up).
+            add(label + " (field off: diagnostic)", "the same benchmark of the code before (--before-bench), "
+                "the two builds run in alternation", b, a, b / a, "—", True)
+        elif b and a:
             add(label, "the same benchmark of the code before (--before-bench), the two builds run in alternation",
                 b, a, b / a, "≥ 2× faster", b / a >= 2.0)
     # The sweeps: steady-state throughputs [runs/s] (start-up and shut-down cancel, shown beside
