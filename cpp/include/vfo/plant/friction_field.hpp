@@ -33,7 +33,7 @@
 /// square grid of step h = patch_size / kGridPerPatch, built from f and its exact derivatives
 /// f_x, f_y, f_xy at the nodes (C¹ across cells). A cell's polynomial is computed the first time
 /// a contact enters it (the robot re-drives the same ground, so after the first pass a sample
-/// costs a dozen multiply-adds instead of kModes cosines) and depends on the cell's index only,
+/// costs ≈ 15 multiply-adds instead of kModes cosines) and depends on the cell's index only,
 /// so a run is the same bit for bit whatever the order of the visits and whether the grid was
 /// warm; that is why one grid per ground can serve every plant of the process (the runs of a
 /// sweep, copies, threads). Error: of order (h⁴/384) Σ(k_x⁴ + k_y⁴) sqrt(2/N); the largest mode has |k| h ≈ 0.35 at
