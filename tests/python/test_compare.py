@@ -25,6 +25,9 @@ def test_a_small_comparison_writes_tables_and_figures_and_compensation_helps(tmp
         assert len(list(csv.DictReader(fh))) == 4
     md = paths["summary_md"].read_text(encoding="utf-8")
     assert "| B | circle | vfo | ON |" in md and "±" in md
+    # Every run here holds the circle (RMS well below metrics.LOST_RMS): none counted as lost.
+    assert all(e["lost"] == 0 and e["rms_e_mean"] < 0.5 * compare.LOST_RMS for e in summary)
+    assert md.count("| 0/2 |") == 4 and "lost (RMS > 100 mm)" in md
 
 
 def test_unknown_names_are_rejected():

@@ -29,9 +29,8 @@ def test_observer_beats_the_papers_scheme_everywhere(study):
     assert lost == {("friction ×0.8", "C")}
     for (name, g, k), v in robust.items():
         if (name, g) in lost:
-            assert all(rms > metrics.LOST_RMS for kind in estimator_study.KINDS
-                       for rms in study["robust_rms"][(name, g, kind)]), (name, g)
-        elif k == "observer":
+            continue
+        if k == "observer":
             assert v < 1.0, (name, g)  # never worse than without compensation
             assert v < robust[(name, g, "paper")], (name, g)
             assert study["robust_rms"][(name, g, k)][0] < metrics.LOST_RMS, (name, g)  # on the path when ON

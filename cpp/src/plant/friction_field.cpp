@@ -195,6 +195,21 @@ void FrictionField::node_values(int i, int j, double (&out)[4]) const noexcept {
   out[3] = norm * fxy * h * h;
 }
 
+namespace {
+
+// out = a b, or a bᵀ when b_transposed; each sum in index order.
+void multiply4(const double (&a)[4][4], const double (&b)[4][4], bool b_transposed, double (&out)[4][4]) noexcept {
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      double sum = 0.0;
+      for (int m = 0; m < 4; ++m) sum += a[r][m] * (b_transposed ? b[c][m] : b[m][c]);
+      out[r][c] = sum;
+    }
+  }
+}
+
+}  // namespace
+
 // The bicubic Hermite polynomial of the cell from its four corner nodes: C = A G Aᵀ with the
 // 1-D Hermite matrix A (monomial coefficients of [p0, p1, p0', p1']) and G the corners' values
 // and step-scaled derivatives (rows u: p0, p1, p0', p1'; columns v likewise). Out of line: it
@@ -214,22 +229,9 @@ __attribute__((noinline)) void FrictionField::fill_cell(std::size_t k, int i, in
     }
   }
   static constexpr double kA[4][4] = {{1, 0, 0, 0}, {0, 0, 1, 0}, {-3, 3, -2, -1}, {2, -2, 1, 1}};
-  double ag[4][4];
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      double sum = 0.0;
-      for (int m = 0; m < 4; ++m) sum += kA[r][m] * g[m][c];
-      ag[r][c] = sum;
-    }
-  }
-  double coefficients[4][4];
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      double sum = 0.0;
-      for (int m = 0; m < 4; ++m) sum += ag[r][m] * kA[c][m];
-      coefficients[r][c] = sum;
-    }
-  }
+  double ag[4][4], coefficients[4][4];
+  multiply4(kA, g, false, ag);
+  multiply4(ag, kA, true, coefficients);
   // The fill mark: a filled cell never has c[0][0] with all bits zero (mmap's zero pages); an
   // exact +0 becomes −0, which leaves every sample's value and bits unchanged (−0 + x = x; an
   // all-zero sum gives 1 + a·(±0) = 1).

@@ -73,24 +73,25 @@ Mtv3Plant::Mtv3Plant(const Mtv3Params& params, const GroundParams& ground) : par
   reset(Eigen::Vector3d::Zero());
 }
 
+Mtv3Plant::Coefficients Mtv3Plant::coefficients(const Mtv3Params& p, const GroundParams& g) {
+  const double half_b = p.track_width / 2.0;
+  return {{-p.com_offset, -p.com_offset, p.support_x - p.com_offset},
+          {half_b, -half_b, 0.0},
+          {1.0 / g.creep_longitudinal, 1.0 / g.creep_longitudinal, 1.0 / g.support_creep},
+          {1.0 / g.creep_lateral, 1.0 / g.creep_lateral, 1.0 / g.support_creep},
+          1.0 / p.mass,
+          1.0 / p.yaw_inertia,
+          1.0 / p.wheel_inertia,
+          1.0 / p.motor_time_constant,
+          1.0 / p.free_speed};
+}
+
 void Mtv3Plant::set_ground(const GroundParams& ground) {
   validate(ground);
   field_ = FrictionField(ground.mu_variation, ground.patch_size, ground.field_seed,
                          ground.field_grid ? FrictionField::GridSharing::kShared : FrictionField::GridSharing::kNone);
   ground_ = ground;
-  {
-    const Mtv3Params& p = params_;
-    const double half_b = p.track_width / 2.0;
-    coef_ = Coefficients{{-p.com_offset, -p.com_offset, p.support_x - p.com_offset},
-                         {half_b, -half_b, 0.0},
-                         {1.0 / ground.creep_longitudinal, 1.0 / ground.creep_longitudinal, 1.0 / ground.support_creep},
-                         {1.0 / ground.creep_lateral, 1.0 / ground.creep_lateral, 1.0 / ground.support_creep},
-                         1.0 / p.mass,
-                         1.0 / p.yaw_inertia,
-                         1.0 / p.wheel_inertia,
-                         1.0 / p.motor_time_constant,
-                         1.0 / p.free_speed};
-  }
+  coef_ = coefficients(params_, ground);
   // Upper bound on the fastest eigenvalue: the trace of (contact stiffness × mobility of each
   // contact direction) plus the drive-loop rates, with the creep slope μN/v_creep at zero slip.
   const Mtv3Params& p = params_;

@@ -108,8 +108,9 @@ TEST(FrictionField, FactorIsOnePlusAmplitudeTimesShapeAboveTheFloor) {
   }
 }
 
-// factors() (three contacts in one pass, what the plant calls) is factor() at each point, bit for
-// bit, whichever build of the mode sum (AVX or SSE2) the CPU selects; uniform ground gives ones.
+// factors() (three contacts in one pass; what the plant samples with field_grid = false) is
+// factor() at each point, bit for bit, whichever build of the mode sum (AVX or SSE2) the CPU
+// selects; uniform ground gives ones.
 TEST(FrictionField, FactorsOfThreePointsAreFactorBitForBit) {
   const FrictionField field(0.3, kPatch, 5);
   int differing = 0;

@@ -135,6 +135,7 @@ class Mtv3Plant {
     double inv_motor_time_constant = 0.0;  // [1/s]
     double inv_free_speed = 0.0;           // [s/rad]
   };
+  static Coefficients coefficients(const Mtv3Params& p, const GroundParams& g);
 
   // ẋ at x, given c = cos x[kTheta] and s = sin x[kTheta] (rk4_step derives them for all stages
   // from one sincos).
