@@ -113,7 +113,10 @@ def test_vision_loss_gives_zero_commands_fault_and_recovery(tmp_path: Path) -> N
     # Published at a fixed rate while the fault lasts.
     periods = [b["t"] - a["t"] for a, b in zip(wd, wd[1:])]
     assert periods and abs(statistics.median(periods) - FAULT_PERIOD) < 0.01
-    faults = [s for s in statuses if before["t"] + TIMEOUT + 0.02 < s["t"] < after["t"]]
+    # The window ends 10 ms before the first frame after the blackout: the station's RUNNING status
+    # answering that frame can reach the recorder a few µs before the frame itself does (two
+    # sockets), which once made this window end on a RUNNING status.
+    faults = [s for s in statuses if before["t"] + TIMEOUT + 0.02 < s["t"] < after["t"] - 0.01]
     assert faults and all(s["state"] == vfo_lcm.vfo_status_t.STATE_FAULT for s in faults)
     # Recovery: tracking commands again, RUNNING, one loop re-initialisation.
     later = [c for c in commands if c["t"] > after["t"] + 0.05 and c["frame_sequence"] >= 0]
