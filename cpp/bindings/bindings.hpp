@@ -11,6 +11,7 @@
 #include <pybind11/stl.h>
 
 #include "vfo/config/experiment_config.hpp"
+#include "vfo/config/range_check.hpp"
 
 namespace vfo::bindings {
 
@@ -65,6 +66,20 @@ class __attribute__((visibility("hidden"))) StructBinder {
     return *this;
   }
 
+  /// Binds every field of T's field list (config_fields.hpp: visit_members, else visit) in its
+  /// order, each documented with its meaning, unit and range, so that no field of a configuration
+  /// struct is listed here. Each property reads and writes the field at its offset in T.
+  StructBinder& fields_from_list() {
+    ListBinder walk{*this};
+    if constexpr (config_fields::has_members<T>::value) {
+      config_fields::visit_members(walk, walk.prototype);
+    } else {
+      static_assert(config_fields::has_fields<T>::value, "fields_from_list: T has no field list");
+      config_fields::visit(walk, walk.prototype);
+    }
+    return *this;
+  }
+
   /// `check(value)` throws std::invalid_argument naming the bad field (becomes ValueError).
   StructBinder& validator(std::function<void(const T&)> check) {
     validator_ = std::move(check);
@@ -99,7 +114,7 @@ class __attribute__((visibility("hidden"))) StructBinder {
                }
                T value = self.cast<T>();
                if (check) check(value);
-               if constexpr (has_plausibility_ranges<T>::value) check_plausible(value, name.c_str());
+               if constexpr (config_fields::has_fields<T>::value) check_plausible(value, name.c_str());
                return value;
              }));
     cls_.def("__repr__", [fields, name](const pybind11::object& self) {
@@ -119,6 +134,34 @@ class __attribute__((visibility("hidden"))) StructBinder {
   }
 
  private:
+  // The visitor of fields_from_list(): one property per field, found by its offset in a prototype.
+  struct ListBinder {
+    StructBinder& binder;
+    T prototype{};
+
+    template <typename D>
+    void operator()(const char* key, D& field, const char* unit, const char* meaning,
+                    const config_fields::Range& range = config_fields::kNoRange) {
+      std::string doc = meaning;
+      if (std::string(unit) != "-") doc += std::string(" [") + unit + "]";
+      if (range.bounded()) doc += "; plausible range " + config_fields::range_text(range) + " (" + range.why + ")";
+      add(key, field, doc);
+    }
+    template <typename D>
+    void member(const char* key, D& field, const char* meaning) {
+      add(key, field, meaning);
+    }
+    template <typename D>
+    void add(const char* key, D& field, const std::string& doc) {
+      const std::ptrdiff_t offset = reinterpret_cast<char*>(&field) - reinterpret_cast<char*>(&prototype);
+      auto at = [offset](T& self) -> D& { return *reinterpret_cast<D*>(reinterpret_cast<char*>(&self) + offset); };
+      binder.cls_.def_property(
+          key, [at](T& self) -> const D& { return at(self); },
+          [at](T& self, const D& value) { at(self) = value; }, doc.c_str());
+      binder.fields_.append(key);
+    }
+  };
+
   pybind11::class_<T> cls_;
   std::string name_;
   pybind11::list fields_;

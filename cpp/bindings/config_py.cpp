@@ -10,6 +10,9 @@
 
 #include "bindings.hpp"
 #include "vfo/config/experiment_config.hpp"
+#include "vfo/loop/tracking_loop.hpp"
+#include "vfo/plant/ground.hpp"
+#include "vfo/trajectory/trajectory_config.hpp"
 #include "vfo/util/validate.hpp"
 
 namespace py = pybind11;
@@ -77,35 +80,33 @@ py::object to_python(const toml::node& n) {
   throw py::value_error("TOML dates and times are not used by vfo");
 }
 
+// A list of kind names as a Python tuple of str.
+template <std::size_t N>
+py::tuple names(const std::array<const char*, N>& list) {
+  py::tuple out(N);
+  for (std::size_t i = 0; i < N; ++i) out[i] = py::str(list[i]);
+  return out;
+}
+
 }  // namespace
 
 void bind_config(py::module_& m) {
   StructBinder<TrajectoryConfig>(m, "TrajectoryConfig", "Trajectory type and parameters.")
-      .field("type", &TrajectoryConfig::type)
-      .field("circle", &TrajectoryConfig::circle)
-      .field("line", &TrajectoryConfig::line)
-      .field("sinusoid", &TrajectoryConfig::sinusoid)
-      .field("lemniscate", &TrajectoryConfig::lemniscate)
+      .fields_from_list()
       .validator([](const TrajectoryConfig& c) { make_trajectory(c); })
       .done();
 
   StructBinder<LcmConfig>(m, "LcmConfig", "LCM URL, channel names and watchdog.")
-      .field("url", &LcmConfig::url)
-      .field("vision_channel", &LcmConfig::vision_channel)
-      .field("command_channel", &LcmConfig::command_channel)
-      .field("status_channel", &LcmConfig::status_channel)
-      .field("station_command_channel", &LcmConfig::station_command_channel)
-      .field("wheel_state_channel", &LcmConfig::wheel_state_channel)
-      .field("watchdog_timeout", &LcmConfig::watchdog_timeout, "[s]")
-      .field("key_file", &LcmConfig::key_file)
+      .fields_from_list()
       .validator([](const LcmConfig& c) { require_positive("LcmConfig.watchdog_timeout", c.watchdog_timeout); })
       .done();
 
+  StructBinder<StationGuardParams>(m, "StationGuardParams", "vfo-station's guards against bad frames.")
+      .fields_from_list()
+      .done();
+
   StructBinder<ExperimentConfig>(m, "ExperimentConfig", "A whole TOML configuration.")
-      .field("experiment", &ExperimentConfig::experiment)
-      .field("trajectory", &ExperimentConfig::trajectory)
-      .field("lcm", &ExperimentConfig::lcm)
-      .field("seed", &ExperimentConfig::seed)
+      .fields_from_list()
       .validator([](const ExperimentConfig& c) { validate(c); })
       .done();
 
@@ -141,6 +142,10 @@ void bind_config(py::module_& m) {
   m.def("config_keys", &config_keys, "Every key with type, default, unit and meaning.");
   m.def("config_keys_markdown", &config_keys_markdown, "config_keys() as Markdown (configs/README.md).");
   m.def("ground_preset_names", &ground_preset_names, "The ground presets, in order.");
+  m.attr("TRACKER_KINDS") = names(kTrackerKinds);
+  m.attr("ESTIMATOR_KINDS") = names(kEstimatorKinds);
+  m.attr("TRAJECTORY_TYPES") = names(kTrajectoryTypes);
+  m.attr("PAPER_GROUNDS") = names(kPaperGrounds);
   m.def(
       "parse_toml",
       [](const std::string& text) {

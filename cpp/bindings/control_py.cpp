@@ -44,37 +44,26 @@ void bind_baselines(py::module_& m) {
         "The skid-corrected reference of the baseline trackers.");
 
   StructBinder<RamseteParams>(m, "RamseteParams", "RAMSETE gains (WPILib: b=2, zeta=0.7).")
-      .field("b", &RamseteParams::b, "[rad^2/m^2]")
-      .field("zeta", &RamseteParams::zeta, "[-]")
+      .fields_from_list()
       .validator([](const RamseteParams& p) { RamseteController{p}; })
       .done();
   bind_tracker<RamseteController>(m, "RamseteController", "RAMSETE (WPILib RamseteController).");
 
   StructBinder<KanayamaParams>(m, "KanayamaParams", "Kanayama et al. 1990 gains.")
-      .field("kx", &KanayamaParams::kx, "[1/s]")
-      .field("ky", &KanayamaParams::ky, "[1/m^2]")
-      .field("ktheta", &KanayamaParams::ktheta, "[1/m]")
+      .fields_from_list()
       .validator([](const KanayamaParams& p) { KanayamaController{p}; })
       .done();
   bind_tracker<KanayamaController>(m, "KanayamaController", "Kanayama et al. 1990 tracking law.");
 
   StructBinder<LtvUnicycleParams>(m, "LtvUnicycleParams", "LTV unicycle LQR tolerances (WPILib defaults).")
-      .field("q_x", &LtvUnicycleParams::q_x, "[m]")
-      .field("q_y", &LtvUnicycleParams::q_y, "[m]")
-      .field("q_theta", &LtvUnicycleParams::q_theta, "[rad]")
-      .field("r_v", &LtvUnicycleParams::r_v, "[m/s]")
-      .field("r_omega", &LtvUnicycleParams::r_omega, "[rad/s]")
-      .field("period", &LtvUnicycleParams::period, "[s]")
+      .fields_from_list()
       .validator([](const LtvUnicycleParams& p) { LtvUnicycleController{p}; })
       .done();
   bind_tracker<LtvUnicycleController>(m, "LtvUnicycleController", "LTV unicycle LQR (WPILib LTVUnicycleController).")
       .def("gain", &LtvUnicycleController::gain, py::arg("v"), "LQR gain K (2x3) at speed v [m/s].");
 
   StructBinder<DflParams>(m, "DflParams", "Dynamic feedback linearisation gains.")
-      .field("kp", &DflParams::kp, "[1/s^2]")
-      .field("kd", &DflParams::kd, "[1/s]")
-      .field("min_speed", &DflParams::min_speed, "[m/s]")
-      .field("period", &DflParams::period, "[s]")
+      .fields_from_list()
       .validator([](const DflParams& p) { DflController{p}; })
       .done();
   bind_tracker<DflController>(m, "DflController", "Dynamic feedback linearisation (Oriolo et al. 2002).")
@@ -93,9 +82,7 @@ void bind_control(py::module_& m) {
       .def("acceleration", &SkidSlip::acceleration, py::arg("u2"), "dv_s/dt = dv_s + u2 dv_s_du2");
 
   StructBinder<VfoParams>(m, "VfoParams", "VFO gains (paper: k1=2, kp=1).")
-      .field("k1", &VfoParams::k1, "orienting gain > 0 [1/s]")
-      .field("kp", &VfoParams::kp, "position gain > 0 [1/s]")
-      .field("epsilon", &VfoParams::epsilon, "radius of the H*=0 vicinity > 0 [m/s]")
+      .fields_from_list()
       .validator([](const VfoParams& p) { VfoController{p}; })
       .done();
 
@@ -122,9 +109,7 @@ void bind_control(py::module_& m) {
   bind_baselines(m);
 
   StructBinder<WheelParams>(m, "WheelParams", "Differential-drive geometry and wheel limit.")
-      .field("wheel_radius", &WheelParams::wheel_radius, "[m]")
-      .field("track_width", &WheelParams::track_width, "[m]")
-      .field("omega_max", &WheelParams::omega_max, "[rad/s]")
+      .fields_from_list()
       .validator([](const WheelParams& p) { WheelMapping{p}; })
       .done();
 

@@ -10,12 +10,7 @@ namespace vfo::bindings {
 
 void bind_estimation(py::module_& m) {
   StructBinder<KalmanAxisParams>(m, "KalmanAxisParams", "Noise model of one filter axis (27)-(28).")
-      .field("sigma_q", &KalmanAxisParams::sigma_q)
-      .field("sigma_v", &KalmanAxisParams::sigma_v)
-      .field("sigma_a", &KalmanAxisParams::sigma_a)
-      .field("sigma_y", &KalmanAxisParams::sigma_y)
-      .field("initial_sigma_v", &KalmanAxisParams::initial_sigma_v)
-      .field("initial_sigma_a", &KalmanAxisParams::initial_sigma_a)
+      .fields_from_list()
       .validator([](const KalmanAxisParams& p) { KalmanAxis{p}; })
       .done();
 
@@ -38,8 +33,7 @@ void bind_estimation(py::module_& m) {
       .value("REJECTED_TIMESTAMP", FrameStatus::kRejectedTimestamp);
 
   StructBinder<PoseFilterParams>(m, "PoseFilterParams", "Noise models of the theta and x/y axes.")
-      .field("theta", &PoseFilterParams::theta)
-      .field("position", &PoseFilterParams::position)
+      .fields_from_list()
       .validator([](const PoseFilterParams& p) { PoseFilter{p}; })
       .done();
 
@@ -57,24 +51,13 @@ void bind_estimation(py::module_& m) {
 
   StructBinder<SkidSlipEstimatorParams>(m, "SkidSlipEstimatorParams",
                                         "Cautious coefficients (paper: 0.45, 0.4, 0.4) and T_f.")
-      .field("delta_omega", &SkidSlipEstimatorParams::delta_omega)
-      .field("delta_x", &SkidSlipEstimatorParams::delta_x)
-      .field("delta_y", &SkidSlipEstimatorParams::delta_y)
-      .field("u2_rate_time_constant", &SkidSlipEstimatorParams::u2_rate_time_constant, "[s]")
-      .field("align_to_filter_time", &SkidSlipEstimatorParams::align_to_filter_time)
+      .fields_from_list()
       .validator([](const SkidSlipEstimatorParams& p) { SkidSlipEstimator{p}; })
       .done();
 
   StructBinder<SkidSlipObserverParams>(m, "SkidSlipObserverParams",
                                        "Extended-state skid-slip observer (kind 'observer').")
-      .field("position_noise", &SkidSlipObserverParams::position_noise, "[m/sqrt(s)]")
-      .field("heading_noise", &SkidSlipObserverParams::heading_noise, "[rad/sqrt(s)]")
-      .field("skid_rate", &SkidSlipObserverParams::skid_rate, "[m/s per sqrt(s)]")
-      .field("yaw_skid_rate", &SkidSlipObserverParams::yaw_skid_rate, "[rad/s per sqrt(s)]")
-      .field("coefficient_rate", &SkidSlipObserverParams::coefficient_rate, "[s per sqrt(s)]")
-      .field("drift_rate", &SkidSlipObserverParams::drift_rate, "[m/s per sqrt(s)]")
-      .field("feedforward", &SkidSlipObserverParams::feedforward)
-      .field("max_skid_angle", &SkidSlipObserverParams::max_skid_angle, "[rad]")
+      .fields_from_list()
       .validator([](const SkidSlipObserverParams& p) { validate(p); })
       .done();
 

@@ -7,22 +7,7 @@ namespace vfo::bindings {
 
 void bind_loop(py::module_& m) {
   StructBinder<TrackingLoopParams>(m, "TrackingLoopParams", "Parameters of every loop component.")
-      .field("controller_kind", &TrackingLoopParams::controller_kind,
-             "'vfo', 'ramsete', 'ltv', 'kanayama' or 'dfl'")
-      .field("controller", &TrackingLoopParams::controller)
-      .field("ramsete", &TrackingLoopParams::ramsete)
-      .field("ltv", &TrackingLoopParams::ltv)
-      .field("kanayama", &TrackingLoopParams::kanayama)
-      .field("dfl", &TrackingLoopParams::dfl)
-      .field("filter", &TrackingLoopParams::filter)
-      .field("estimator_kind", &TrackingLoopParams::estimator_kind, "'paper' or 'observer'")
-      .field("estimator", &TrackingLoopParams::estimator)
-      .field("observer", &TrackingLoopParams::observer)
-      .field("wheels", &TrackingLoopParams::wheels)
-      .field("use_filtered_pose", &TrackingLoopParams::use_filtered_pose)
-      .field("compensation", &TrackingLoopParams::compensation)
-      .field("vision_latency", &TrackingLoopParams::vision_latency, "[s]")
-      .field("predict_half_step", &TrackingLoopParams::predict_half_step)
+      .fields_from_list()
       .validator([](const TrackingLoopParams& p) { TrackingLoop(std::make_shared<CircleTrajectory>(), p); })
       .done();
 

@@ -38,39 +38,14 @@ void bind_plant(py::module_& m) {
       .def_property_readonly("pose_rate", &KinematicPlant::pose_rate);
 
   StructBinder<GroundParams>(m, "GroundParams", "Wheel-ground friction (regularised Coulomb).")
-      .field("name", &GroundParams::name)
-      .field("mu", &GroundParams::mu)
-      .field("creep_longitudinal", &GroundParams::creep_longitudinal, "[m/s]")
-      .field("creep_lateral", &GroundParams::creep_lateral, "[m/s]")
-      .field("support_mu", &GroundParams::support_mu)
-      .field("support_creep", &GroundParams::support_creep, "[m/s]")
-      .field("mu_variation", &GroundParams::mu_variation, "[-] relative RMS of the friction field")
-      .field("patch_size", &GroundParams::patch_size, "[m] friction patch size")
-      .field("field_seed", &GroundParams::field_seed, "seed of the friction field")
-      .field("field_grid", &GroundParams::field_grid,
-             "sample the friction field from its interpolation grid (False: the exact mode sums)")
+      .fields_from_list()
       .validator([](const GroundParams& g) { Mtv3Plant(Mtv3Params{}, g); })
       .done();
   m.def("ground_preset", &ground_preset, py::arg("name"),
         "Ground 'A', 'B', 'C' (paper's surfaces) or 'adhesive' (nominal model).");
 
   StructBinder<Mtv3Params>(m, "Mtv3Params", "Simulated MTv3: body, wheels, motors, PI loops.")
-      .field("mass", &Mtv3Params::mass, "[kg]")
-      .field("yaw_inertia", &Mtv3Params::yaw_inertia, "[kg m^2]")
-      .field("com_offset", &Mtv3Params::com_offset, "[m]")
-      .field("support_x", &Mtv3Params::support_x, "[m]")
-      .field("gravity", &Mtv3Params::gravity, "[m/s^2]")
-      .field("wheel_radius", &Mtv3Params::wheel_radius, "[m]")
-      .field("track_width", &Mtv3Params::track_width, "[m]")
-      .field("wheel_inertia", &Mtv3Params::wheel_inertia, "[kg m^2]")
-      .field("wheel_damping", &Mtv3Params::wheel_damping, "[N m s/rad]")
-      .field("stall_torque", &Mtv3Params::stall_torque, "[N m]")
-      .field("free_speed", &Mtv3Params::free_speed, "[rad/s]")
-      .field("motor_time_constant", &Mtv3Params::motor_time_constant, "[s]")
-      .field("pi_kp", &Mtv3Params::pi_kp)
-      .field("pi_ki", &Mtv3Params::pi_ki)
-      .field("pi_antiwindup", &Mtv3Params::pi_antiwindup)
-      .field("dt", &Mtv3Params::dt, "[s]")
+      .fields_from_list()
       .validator([](const Mtv3Params& p) { Mtv3Plant{p}; })
       .done();
 
@@ -109,13 +84,7 @@ void bind_plant(py::module_& m) {
       .def_property_readonly("ground", &Mtv3Plant::ground);
 
   StructBinder<VisionSensorParams>(m, "VisionSensorParams", "64 Hz camera: noise, latency, drops.")
-      .field("rate", &VisionSensorParams::rate, "[Hz]")
-      .field("sigma_position", &VisionSensorParams::sigma_position, "[m]")
-      .field("sigma_theta", &VisionSensorParams::sigma_theta, "[rad]")
-      .field("latency_frames", &VisionSensorParams::latency_frames)
-      .field("drop_probability", &VisionSensorParams::drop_probability)
-      .field("drop_burst_length", &VisionSensorParams::drop_burst_length)
-      .field("seed", &VisionSensorParams::seed)
+      .fields_from_list()
       .validator([](const VisionSensorParams& p) { VisionSensor{p}; })
       .done();
 

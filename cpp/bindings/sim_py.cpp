@@ -19,21 +19,12 @@ py::dict trace_to_dict(ExperimentTrace& tr) {
 
 void bind_sim(py::module_& m) {
   StructBinder<ScheduleParams>(m, "ScheduleParams", "Warm-up, duration and Table 1 schedule.")
-      .field("warmup", &ScheduleParams::warmup, "[s]")
-      .field("duration", &ScheduleParams::duration, "[s]")
-      .field("warmup_compensation", &ScheduleParams::warmup_compensation)
-      .field("compensation_on", &ScheduleParams::compensation_on, "list of (start, end) [s]")
-      .field("initial_offset", &ScheduleParams::initial_offset, "[dtheta, dx, dy]")
-      .field("start", &ScheduleParams::start, "'moving' (with the reference) or 'rest'")
+      .fields_from_list()
       .validator(&validate_schedule)
       .done();
 
   StructBinder<ExperimentParams>(m, "ExperimentParams", "Everything but the trajectory.")
-      .field("loop", &ExperimentParams::loop)
-      .field("robot", &ExperimentParams::robot)
-      .field("ground", &ExperimentParams::ground)
-      .field("sensor", &ExperimentParams::sensor)
-      .field("schedule", &ExperimentParams::schedule)
+      .fields_from_list()
       .validator([](const ExperimentParams& p) {
         TrackingLoop(std::make_shared<CircleTrajectory>(), p.loop);
         Mtv3Plant(p.robot, p.ground);

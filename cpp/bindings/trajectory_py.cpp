@@ -46,13 +46,7 @@ void bind_trajectory(py::module_& m) {
       .def("__repr__", [](const Trajectory& t) { return "<Trajectory " + t.describe() + ">"; });
 
   StructBinder<CircleParams>(m, "CircleParams", "Circle; defaults are the paper's.")
-      .field("radius", &CircleParams::radius, "[m]")
-      .field("speed", &CircleParams::speed, "|u2t| [m/s]")
-      .field("center_x", &CircleParams::center_x, "[m]")
-      .field("center_y", &CircleParams::center_y, "[m]")
-      .field("start_phase", &CircleParams::start_phase, "[rad]")
-      .field("counterclockwise", &CircleParams::counterclockwise)
-      .field("backward", &CircleParams::backward, "reverse gear (u2t < 0)")
+      .fields_from_list()
       .validator([](const CircleParams& p) { CircleTrajectory{p}; })
       .done();
   py::class_<CircleTrajectory, Trajectory, std::shared_ptr<CircleTrajectory>>(m, "CircleTrajectory")
@@ -60,11 +54,7 @@ void bind_trajectory(py::module_& m) {
       .def_property_readonly("params", &CircleTrajectory::params);
 
   StructBinder<LineParams>(m, "LineParams", "Straight line.")
-      .field("start_x", &LineParams::start_x, "[m]")
-      .field("start_y", &LineParams::start_y, "[m]")
-      .field("heading", &LineParams::heading, "[rad]")
-      .field("speed", &LineParams::speed, "|u2t| [m/s]")
-      .field("backward", &LineParams::backward)
+      .fields_from_list()
       .validator([](const LineParams& p) { LineTrajectory{p}; })
       .done();
   py::class_<LineTrajectory, Trajectory, std::shared_ptr<LineTrajectory>>(m, "LineTrajectory")
@@ -72,13 +62,7 @@ void bind_trajectory(py::module_& m) {
       .def_property_readonly("params", &LineTrajectory::params);
 
   StructBinder<SinusoidParams>(m, "SinusoidParams", "Sinusoid about a straight axis.")
-      .field("start_x", &SinusoidParams::start_x, "[m]")
-      .field("start_y", &SinusoidParams::start_y, "[m]")
-      .field("heading", &SinusoidParams::heading, "[rad]")
-      .field("axis_speed", &SinusoidParams::axis_speed, "[m/s]")
-      .field("amplitude", &SinusoidParams::amplitude, "[m]")
-      .field("angular_frequency", &SinusoidParams::angular_frequency, "[rad/s]")
-      .field("backward", &SinusoidParams::backward)
+      .fields_from_list()
       .validator([](const SinusoidParams& p) { SinusoidTrajectory{p}; })
       .done();
   py::class_<SinusoidTrajectory, Trajectory, std::shared_ptr<SinusoidTrajectory>>(
@@ -87,11 +71,7 @@ void bind_trajectory(py::module_& m) {
       .def_property_readonly("params", &SinusoidTrajectory::params);
 
   StructBinder<LemniscateParams>(m, "LemniscateParams", "Figure eight (lemniscate of Gerono).")
-      .field("center_x", &LemniscateParams::center_x, "[m]")
-      .field("center_y", &LemniscateParams::center_y, "[m]")
-      .field("size", &LemniscateParams::size, "[m]")
-      .field("angular_frequency", &LemniscateParams::angular_frequency, "[rad/s]")
-      .field("backward", &LemniscateParams::backward)
+      .fields_from_list()
       .validator([](const LemniscateParams& p) { LemniscateTrajectory{p}; })
       .done();
   py::class_<LemniscateTrajectory, Trajectory, std::shared_ptr<LemniscateTrajectory>>(

@@ -10,12 +10,18 @@
 
 #include <toml++/toml.h>
 
-#include "config_fields.hpp"
+#include "vfo/config/config_fields.hpp"
+#include "vfo/config/range_check.hpp"
 #include "vfo/control/vfo_controller.hpp"
 #include "vfo/util/validate.hpp"
 
 namespace vfo {
 namespace {
+
+using config_fields::Range;
+using config_fields::RangeChecker;
+using config_fields::check_range;
+using config_fields::range_text;
 
 [[noreturn]] void bad_key(const std::string& key, const std::string& what) {
   throw std::invalid_argument("config key '" + key + "': " + what);
@@ -82,48 +88,6 @@ void read_value(const toml::node& n, std::string& out, const std::string& key) {
 }
 bool is_number(const toml::node& n) { return n.is_floating_point() || n.is_integer(); }
 
-// ------------------------------------------------------------------------------ plausibility ranges
-
-using config_fields::Range;
-
-std::string range_text(const Range& r) {
-  return (r.min_open ? "(" : "[") + toml_float(r.min) + ", " + toml_float(r.max) + (r.max_open ? ")" : "]");
-}
-
-// `key` is a config key ("controller.k1": the message says "config key 'controller.k1': …") or,
-// for a parameter struct checked on its own, "VfoParams.k1" (`struct_field`).
-[[noreturn]] void out_of_range(const std::string& value, const Range& r, const std::string& key,
-                               const char* unit, bool struct_field) {
-  std::string what = value + " is outside the plausible range " + range_text(r);
-  if (std::string(unit) != "-") what += std::string(" ") + unit;
-  what += std::string(" (") + r.why + ")";
-  if (struct_field) throw std::invalid_argument(key + ": " + what);
-  bad_key(key, what);
-}
-void check_range(double x, const Range& r, const std::string& key, const char* unit, bool struct_field) {
-  if (!r.contains(x)) out_of_range(format_value(x), r, key, unit, struct_field);
-}
-void check_range(int x, const Range& r, const std::string& key, const char* unit, bool struct_field) {
-  if (!r.contains(x)) out_of_range(std::to_string(x), r, key, unit, struct_field);
-}
-// Every element of an array; booleans and strings have no range.
-void check_range(const Eigen::Vector3d& x, const Range& r, const std::string& key, const char* unit,
-                 bool struct_field) {
-  for (Eigen::Index i = 0; i < 3; ++i) {
-    check_range(x[i], r, key + "[" + std::to_string(i) + "]", unit, struct_field);
-  }
-}
-void check_range(const std::vector<std::pair<double, double>>& x, const Range& r, const std::string& key,
-                 const char* unit, bool struct_field) {
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    check_range(x[i].first, r, key + "[" + std::to_string(i) + "][0]", unit, struct_field);
-    check_range(x[i].second, r, key + "[" + std::to_string(i) + "][1]", unit, struct_field);
-  }
-}
-template <typename T>
-void check_range(const T&, const Range& r, const std::string& key, const char*, bool) {
-  if (r.bounded()) bad_key(key, "a range on a field that is not a number (config_fields.hpp)");
-}
 void read_value(const toml::node& n, Eigen::Vector3d& out, const std::string& key) {
   const toml::array* a = n.as_array();
   if (!a || a->size() != 3) bad_key(key, "expected an array of 3 numbers");
@@ -335,29 +299,6 @@ struct GroundValues {
                   const Range& = config_fields::kNoRange) {
     values.push_back(format_value(field));
   }
-};
-
-// Checks every field of a configuration against its range: of a file, of overrides and of a
-// configuration built in code (e.g. from Python). With `struct_field`, one parameter struct whose
-// fields are named "Struct.field".
-class RangeChecker {
- public:
-  RangeChecker() = default;
-  explicit RangeChecker(const char* struct_name) : path_(struct_name), struct_field_(true) {}
-  void table(const char* path, const char*) { path_ = path; }
-  template <typename T>
-  void operator()(const char* key, const T& field, const char* unit, const char*,
-                  const Range& range = config_fields::kNoRange) {
-    if (range.bounded()) check_range(field, range, path_ + "." + key, unit, struct_field_);
-  }
-  template <std::size_t N>
-  void kind(const char*, const std::string&, const std::array<const char*, N>&, const char*) {}
-  bool variant(const std::string& current, const char* kind) const { return current == kind; }
-  void preset(const char*, const GroundParams&, const char*) {}
-
- private:
-  std::string path_;
-  bool struct_field_ = false;
 };
 
 std::vector<std::string> ground_values(GroundParams g) {
@@ -592,59 +533,8 @@ ExperimentConfig load_experiment_config_file(const std::string& path) {
   }
 }
 
-std::shared_ptr<const Trajectory> make_trajectory(const TrajectoryConfig& config) {
-  if (config.type == "circle") return std::make_shared<CircleTrajectory>(config.circle);
-  if (config.type == "line") return std::make_shared<LineTrajectory>(config.line);
-  if (config.type == "sinusoid") return std::make_shared<SinusoidTrajectory>(config.sinusoid);
-  if (config.type == "lemniscate") return std::make_shared<LemniscateTrajectory>(config.lemniscate);
-  throw std::invalid_argument("TrajectoryConfig.type must be circle, line, sinusoid or lemniscate, got '" +
-                              config.type + "'");
-}
+void validate(const StationGuardParams& p) { check_plausible(p, "StationGuardParams"); }
 
-void validate(const StationGuardParams& p) {
-  require_in_range("StationGuardParams.max_utime_step", p.max_utime_step, 1e-3, 3600.0);
-  if (p.resync_frames < 2 || p.resync_frames > 1000) {
-    throw std::invalid_argument("StationGuardParams.resync_frames must be in [2, 1000], got " +
-                                std::to_string(p.resync_frames));
-  }
-  require_in_range("StationGuardParams.workspace_bound", p.workspace_bound, 1e-3, 1e6);
-  require_in_range("StationGuardParams.theta_bound", p.theta_bound, 10.0, 1e9);
-  require_in_range("StationGuardParams.max_speed", p.max_speed, 1e-3, 1e3);
-  require_in_range("StationGuardParams.max_yaw_rate", p.max_yaw_rate, 1e-3, 1e4);
-  require_in_range("StationGuardParams.gate_margin_position", p.gate_margin_position, 0.0, 1e6);
-  require_in_range("StationGuardParams.gate_margin_theta", p.gate_margin_theta, 0.0, 1e3);
-  require_in_range("StationGuardParams.max_frame_age", p.max_frame_age, 1e-3, 3600.0);
-  require_in_range("StationGuardParams.frame_clock_drift", p.frame_clock_drift, 0.0, 1.0);
-}
-
-template <typename P>
-void check_plausible(const P& params, const char* struct_name) {
-  RangeChecker checker(struct_name);
-  P copy = params;  // the walk takes mutable fields; the checker only reads them
-  config_fields::visit(checker, copy);
-}
-
-#define VFO_CHECK_PLAUSIBLE(P) template void check_plausible<P>(const P&, const char*);
-VFO_CHECK_PLAUSIBLE(VfoParams)
-VFO_CHECK_PLAUSIBLE(RamseteParams)
-VFO_CHECK_PLAUSIBLE(LtvUnicycleParams)
-VFO_CHECK_PLAUSIBLE(KanayamaParams)
-VFO_CHECK_PLAUSIBLE(DflParams)
-VFO_CHECK_PLAUSIBLE(SkidSlipEstimatorParams)
-VFO_CHECK_PLAUSIBLE(SkidSlipObserverParams)
-VFO_CHECK_PLAUSIBLE(KalmanAxisParams)
-VFO_CHECK_PLAUSIBLE(Mtv3Params)
-VFO_CHECK_PLAUSIBLE(WheelParams)
-VFO_CHECK_PLAUSIBLE(GroundParams)
-VFO_CHECK_PLAUSIBLE(VisionSensorParams)
-VFO_CHECK_PLAUSIBLE(CircleParams)
-VFO_CHECK_PLAUSIBLE(LineParams)
-VFO_CHECK_PLAUSIBLE(SinusoidParams)
-VFO_CHECK_PLAUSIBLE(LemniscateParams)
-VFO_CHECK_PLAUSIBLE(LcmConfig)
-VFO_CHECK_PLAUSIBLE(StationGuardParams)
-VFO_CHECK_PLAUSIBLE(ScheduleParams)
-#undef VFO_CHECK_PLAUSIBLE
 
 void validate(const ExperimentConfig& config) {
   const ExperimentParams& p = config.experiment;

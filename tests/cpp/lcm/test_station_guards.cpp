@@ -452,7 +452,7 @@ TEST(StationGuards, BadGuardParametersThrowNamingTheField) {
   EXPECT_NE(message(p).find("StationGuardParams.max_utime_step"), std::string::npos);
   p = {};
   p.guard.resync_frames = 1;
-  EXPECT_NE(message(p).find("StationGuardParams.resync_frames must be in [2, 1000], got 1"),
+  EXPECT_NE(message(p).find("StationGuardParams.resync_frames: 1 is outside the plausible range [2.0, 1000.0] frames"),
             std::string::npos) << message(p);
   p = {};
   p.guard.max_speed = std::nan("");

@@ -21,18 +21,9 @@
 #include <vector>
 
 #include "vfo/sim/experiment.hpp"
-#include "vfo/trajectory/trajectory.hpp"
+#include "vfo/trajectory/trajectory_config.hpp"
 
 namespace vfo {
-
-/// Which trajectory and its parameters (only the one named by `type` is used).
-struct TrajectoryConfig {
-  std::string type = "circle";
-  CircleParams circle{};
-  LineParams line{};
-  SinusoidParams sinusoid{};
-  LemniscateParams lemniscate{};
-};
 
 /// LCM transport of the station and the simulated robot.
 struct LcmConfig {
@@ -132,41 +123,9 @@ struct ConfigKey {
 /// order; the trajectory keys of every type.
 std::vector<ConfigKey> config_keys();
 
-/// Checks the numeric fields of one parameter struct against their plausibility ranges (the
-/// ranges of config_keys(), from config_fields.hpp). Defined for the structs that
-/// has_plausibility_ranges marks (the tables of the configuration file).
-/// @throws std::invalid_argument "Struct.field: VALUE is outside the plausible range [a, b] …"
-template <typename P>
-void check_plausible(const P& params, const char* struct_name);
-
-template <typename P> struct has_plausibility_ranges : std::false_type {};
-#define VFO_HAS_RANGES(P) \
-  template <> struct has_plausibility_ranges<P> : std::true_type {};
-VFO_HAS_RANGES(VfoParams)
-VFO_HAS_RANGES(RamseteParams)
-VFO_HAS_RANGES(LtvUnicycleParams)
-VFO_HAS_RANGES(KanayamaParams)
-VFO_HAS_RANGES(DflParams)
-VFO_HAS_RANGES(SkidSlipEstimatorParams)
-VFO_HAS_RANGES(SkidSlipObserverParams)
-VFO_HAS_RANGES(KalmanAxisParams)
-VFO_HAS_RANGES(Mtv3Params)
-VFO_HAS_RANGES(WheelParams)
-VFO_HAS_RANGES(GroundParams)
-VFO_HAS_RANGES(VisionSensorParams)
-VFO_HAS_RANGES(CircleParams)
-VFO_HAS_RANGES(LineParams)
-VFO_HAS_RANGES(SinusoidParams)
-VFO_HAS_RANGES(LemniscateParams)
-VFO_HAS_RANGES(LcmConfig)
-VFO_HAS_RANGES(StationGuardParams)
-VFO_HAS_RANGES(ScheduleParams)
-#undef VFO_HAS_RANGES
 
 /// config_keys() as a Markdown document (configs/README.md is this text).
 std::string config_keys_markdown();
-/// Builds the trajectory named by `config.type`. @throws std::invalid_argument on a bad type/value.
-std::shared_ptr<const Trajectory> make_trajectory(const TrajectoryConfig& config);
 /// Constructs every component once so that a bad value fails now, naming its parameter, then
 /// checks every numeric key against its plausibility range (config_keys() lists them).
 /// @throws std::invalid_argument naming the key, its value and the range.

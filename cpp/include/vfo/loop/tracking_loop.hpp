@@ -4,6 +4,7 @@
 /// tracker (the VFO law, or a baseline chosen by `controller_kind`) → wheel mapping. It does no I/O and reads no clock: time comes only from the
 /// frames' timestamps, so a replay of a log reproduces the live commands bit for bit.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,6 +20,9 @@
 #include "vfo/trajectory/trajectory.hpp"
 
 namespace vfo {
+
+/// The skid-slip estimator kinds, the values of TrackingLoopParams::estimator_kind.
+inline constexpr std::array<const char*, 2> kEstimatorKinds{"paper", "observer"};
 
 struct TrackingLoopParams {
   /// Which tracker turns the reference, pose and skid estimate into (u1, u2): "vfo", the paper's

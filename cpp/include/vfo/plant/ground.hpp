@@ -23,6 +23,7 @@
 /// mean, unit RMS, patches of size patch_size, realisation chosen by field_seed).
 
 #include <cstdint>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,9 @@ struct GroundParams {
 /// produce are listed in ground.cpp.
 /// @throws std::invalid_argument for any other name.
 GroundParams ground_preset(const std::string& name);
+
+/// The grounds of the paper's experiment (section 4), presets of ground_preset().
+inline constexpr std::array<const char*, 3> kPaperGrounds{"A", "B", "C"};
 
 /// The preset names in order ("A", "B", "C", "adhesive"): the one list every shell reads.
 std::vector<std::string> ground_preset_names();

@@ -1,24 +1,33 @@
 #pragma once
-// The one list of configurable fields: for every parameter struct its TOML key, unit and meaning,
-// and visit_config(), the walk over the whole file (tables in order, the trajectory kind, the
-// ground preset). The reader, the override path, the TOML writer and the key table
-// (config_keys(), configs/README.md) are visitors of this walk and nothing else lists a key.
-//
-// A visitor V provides:
-//   v(key, field, unit, meaning[, range])  one field (double, int, uint64, bool, string, Vector3d,
-//                                          vector<pair<double, double>>); every numeric field but
-//                                          the seeds has a plausibility Range (each element of an
-//                                          array), checked by the reader and by validate()
-//   v.table(path, meaning)                 the following fields belong to table `path` ("filter.theta")
-//   v.kind(key, field, choices, meaning)   a string field selecting which struct follows
-//   v.variant(current, kind) -> bool       whether to walk the struct of `kind` (the reader and the
-//                                          writer: only the selected one; the key table: all)
-//   v.preset(key, ground, meaning)         the ground preset, which resets the fields after it
+/// @file
+/// The one list of configurable fields. For every parameter struct, visit(v, p) names each field
+/// with its TOML key, unit, meaning and plausibility range; visit_config(v, c) walks the whole file
+/// (tables in order, the trajectory and tracker kinds, the ground preset); visit_members(v, p)
+/// walks the structs that are not one TOML table (their sub-structs and fields set elsewhere).
+/// The TOML reader, the override path, the writer, the key table (configs/README.md), the range
+/// checks and the Python bindings are visitors of these walks; nothing else lists a field.
+///
+/// A visitor V provides what the walks it is given call:
+///   v(key, field, unit, meaning[, range])  one field (double, int, uint64, bool, string, Vector3d,
+///                                          vector<pair<double, double>>); every numeric field but
+///                                          the seeds has a plausibility Range (each element of an
+///                                          array)
+///   v.table(path, meaning)                 the following fields belong to table `path` ("filter.theta")
+///   v.kind(key, field, choices, meaning)   a string field selecting which struct follows
+///   v.variant(current, kind) -> bool       whether to walk the struct of `kind` (the reader and the
+///                                          writer: only the selected one; the key table: all)
+///   v.preset(key, ground, meaning)         the ground preset, which resets the fields after it
+///   v.member(name, field, meaning)         (visit_members only) a sub-struct or a field that is no
+///                                          key of its own table
 
 #include <array>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "vfo/config/experiment_config.hpp"
+#include "vfo/loop/tracking_loop.hpp"
+#include "vfo/trajectory/trajectory_config.hpp"
 
 namespace vfo::config_fields {
 
@@ -46,9 +55,6 @@ constexpr Range open_open(double min, double max, const char* why) { return {min
 /// No range: the default of a visitor's range argument.
 inline constexpr Range kNoRange{};
 
-inline constexpr std::array<const char*, 4> kTrajectoryTypes{"circle", "line", "sinusoid",
-                                                             "lemniscate"};
-inline constexpr std::array<const char*, 2> kEstimatorKinds{"paper", "observer"};
 
 template <typename V> void visit(V& v, VfoParams& p) {
   v("k1", p.k1, "1/s", "orienting gain k1 > 0 of (19)",
@@ -412,5 +418,76 @@ template <typename V> void visit_config(V& v, ExperimentConfig& c) {
   v.table("station", "vfo-station's guards against bad frames (clock, pose gate, frame age)");
   visit(v, c.station);
 }
+
+// ------------------------------------------------------------------------------ struct members
+// The structs whose fields are not all keys of one table: their members in declaration order.
+
+template <typename V> void visit_members(V& v, GroundParams& p) {
+  v.member("name", p.name, "preset name (\"A\", \"C+overrides\", \"custom\"), for messages and logs");
+  visit(v, p);
+}
+
+template <typename V> void visit_members(V& v, VisionSensorParams& p) {
+  visit(v, p);
+  v.member("seed", p.seed, "seed of the vision noise (a configuration file sets it from [experiment] seed)");
+}
+
+template <typename V> void visit_members(V& v, PoseFilterParams& p) {
+  v.member("theta", p.theta, "Kalman filter of θ (27)–(28)");
+  v.member("position", p.position, "Kalman filters of x and y (27)–(28)");
+}
+
+template <typename V> void visit_members(V& v, TrackingLoopParams& p) {
+  v.member("controller_kind", p.controller_kind, "the tracking law: one of TRACKER_KINDS");
+  v.member("controller", p.controller, "gains of the VFO law (10)–(20) (controller_kind 'vfo')");
+  v.member("ramsete", p.ramsete, "gains of RAMSETE (controller_kind 'ramsete')");
+  v.member("ltv", p.ltv, "tolerances of the LTV unicycle LQR (controller_kind 'ltv')");
+  v.member("kanayama", p.kanayama, "gains of Kanayama's law (controller_kind 'kanayama')");
+  v.member("dfl", p.dfl, "gains of dynamic feedback linearisation (controller_kind 'dfl')");
+  v.member("filter", p.filter, "the three Kalman filters (27)–(28)");
+  v.member("estimator_kind", p.estimator_kind, "the skid-slip estimator: one of ESTIMATOR_KINDS");
+  v.member("estimator", p.estimator, "the paper's estimator (29)–(33) (estimator_kind 'paper')");
+  v.member("observer", p.observer, "the extended-state observer (estimator_kind 'observer')");
+  v.member("wheels", p.wheels, "the controller's wheel model and command limit");
+  visit_loop(v, p);
+}
+
+template <typename V> void visit_members(V& v, ExperimentParams& p) {
+  v.member("loop", p.loop, "the tracking loop");
+  v.member("robot", p.robot, "the simulated MTv3");
+  v.member("ground", p.ground, "the ground");
+  v.member("sensor", p.sensor, "the simulated camera");
+  v.member("schedule", p.schedule, "warm-up, duration and the Table 1 schedule");
+}
+
+template <typename V> void visit_members(V& v, TrajectoryConfig& p) {
+  v.member("type", p.type, "which trajectory: one of TRAJECTORY_TYPES");
+  v.member("circle", p.circle, "parameters of type 'circle'");
+  v.member("line", p.line, "parameters of type 'line'");
+  v.member("sinusoid", p.sinusoid, "parameters of type 'sinusoid'");
+  v.member("lemniscate", p.lemniscate, "parameters of type 'lemniscate'");
+}
+
+template <typename V> void visit_members(V& v, ExperimentConfig& p) {
+  v.member("experiment", p.experiment, "everything but the trajectory");
+  v.member("trajectory", p.trajectory, "the reference trajectory");
+  v.member("lcm", p.lcm, "LCM transport");
+  v.member("station", p.station, "the station's guards against bad frames");
+  v.member("seed", p.seed, "seed of the vision noise");
+}
+
+/// The visitor type of the detection traits below (never defined: only their declarations are looked at).
+struct FieldProbe;
+
+/// Whether T has a field list of its own (visit(v, T&)): the structs of one TOML table.
+template <typename T, typename = void> struct has_fields : std::false_type {};
+template <typename T>
+struct has_fields<T, std::void_t<decltype(visit(std::declval<FieldProbe&>(), std::declval<T&>()))>>
+    : std::true_type {};
+/// Whether T has a member walk (visit_members(v, T&)).
+template <typename T, typename = void> struct has_members : std::false_type {};
+template <typename T>
+struct has_members<T, std::void_t<decltype(visit_members(std::declval<FieldProbe&>(), std::declval<T&>()))>>
+    : std::true_type {};
 
 }  // namespace vfo::config_fields
