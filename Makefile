@@ -94,7 +94,7 @@ fuzz-smoke: fuzz-build
 	$(call run_fuzzer,station,-max_total_time=$(FUZZ_SMOKE_SECONDS))
 	$(call run_fuzzer,config,-max_total_time=$(FUZZ_SMOKE_SECONDS))
 
-# Soak (issue 12): lock-step robot at full speed against the station for SOAK_SECONDS of wall
+# Soak: lock-step robot at full speed against the station for SOAK_SECONDS of wall
 # time in a private network namespace; frames, NaN count, RSS start/end and error RMS per window.
 SOAK_SECONDS ?= 3600
 SOAK_WINDOW ?= 300
@@ -117,7 +117,7 @@ screenshot: install
 
 # Benchmarks (not tests: nothing fails on speed); writes bench/results.json and bench/RESULTS.md.
 # The plant and experiment speed-ups are measured against the same benchmarks of an older commit
-# (BENCH_BASE, issue 13's reference), built beside from this repository's history (git archive:
+# (BENCH_BASE, the reference of the speed targets), built beside from this repository's history (git archive:
 # nothing is downloaded) into build/bench-base; BENCH_BEFORE=path/to/vfo_bench uses another
 # build instead, BENCH_BEFORE=none leaves those rows out (e.g. a shallow clone).
 BENCH_BASE ?= 9739f1e

@@ -1,4 +1,4 @@
-# Fuzz targets (issue 12). Each target is one LLVMFuzzerTestOneInput source:
+# Fuzz targets. Each target is one LLVMFuzzerTestOneInput source:
 #   VFO_BUILD_FUZZERS=ON (clang): libFuzzer programs fuzz_<name> (-fsanitize=fuzzer plus vfo::sanitize's
 #     ASan + UBSan), run by `make fuzz` and the short smoke in `make test`;
 #   VFO_BUILD_TESTS=ON (any compiler): fuzz_<name>_replay runs the target on the regression inputs

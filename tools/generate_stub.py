@@ -1,8 +1,9 @@
-"""Regenerates python/vfo_py/_core.pyi from the built extension (run after changing a binding).
+"""Writes python/vfo_py/_core.pyi from the built extension (run after changing a binding).
 
 pybind11-stubgen writes the stub; the keyword constructors of the parameter structs, which the
 bindings implement with **kwargs, are then spelled out field by field so editors show them.
-Usage: PYTHONPATH=python python tools/generate_stub.py
+tests/python/test_stub.py fails when the committed stub differs from what this writes.
+Usage: python tools/generate_stub.py [--check]
 """
 
 from __future__ import annotations
@@ -32,14 +33,26 @@ def spell_out_constructors(text: str) -> str:
     return "".join(out)
 
 
-def main() -> int:
+def render() -> str:
+    """The stub of the vfo_py._core that this interpreter imports."""
     with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run([sys.executable, "-m", "pybind11_stubgen", "vfo_py._core", "-o", tmp], check=True)
+        subprocess.run([sys.executable, "-m", "pybind11_stubgen", "vfo_py._core", "-o", tmp], check=True,
+                       stdout=subprocess.DEVNULL)
         text = (Path(tmp) / "vfo_py" / "_core.pyi").read_text(encoding="utf-8")
-    STUB.write_text(spell_out_constructors(text), encoding="utf-8")
+    return spell_out_constructors(text)
+
+
+def main(argv: list[str]) -> int:
+    text = render()
+    if "--check" in argv:
+        if STUB.read_text(encoding="utf-8") != text:
+            print(f"{STUB} is out of date: run python tools/generate_stub.py", file=sys.stderr)
+            return 1
+        return 0
+    STUB.write_text(text, encoding="utf-8")
     print(f"wrote {STUB}")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

@@ -24,7 +24,7 @@ void BM_VfoController_compute(benchmark::State& state) {
   slip.omega_s = 0.09;
   slip.v_s << 0.03, -0.02;
   slip.dv_s << 0.05, 0.08;
-  VfoController controller(paper_config().experiment.loop.controller);
+  VfoController controller(paper_config().experiment.loop.vfo);
   std::size_t i = 0;
   for (auto _ : state) {
     const Frame& f = frames[i];
@@ -88,7 +88,7 @@ void BM_SkidSlipEstimator_estimate_record(benchmark::State& state) {
   const auto& frames = paper_frames();
   PoseFilter filter(paper_config().experiment.loop.filter);
   for (std::size_t k = 0; k < 640; ++k) filter.update(frames[k].t, frames[k].theta, frames[k].x, frames[k].y);
-  SkidSlipEstimator estimator(paper_config().experiment.loop.estimator);
+  SkidSlipEstimator estimator(paper_config().experiment.loop.paper);
   double t = frames[639].t;
   double u2 = 0.93;
   for (auto _ : state) {

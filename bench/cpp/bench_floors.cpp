@@ -1,4 +1,4 @@
-// Floors for the speed targets of issue 13: the VFO law (10)–(20) written with plain doubles (no
+// Floors for the speed targets: the VFO law (10)–(20) written with plain doubles (no
 // Eigen, no status struct), benchmarked beside VfoController::compute on the same inputs. The
 // ratio compute / floor is the figure bench/run_all.py reports (target ≤ 1.2×); both are timed in
 // the same run, so the machine's load cancels out of it.
@@ -76,7 +76,7 @@ const LawInputs& law_inputs() {
     li.slip.dv_s << 0.05, 0.08;
     li.slip.dv_s_du2 << 0.01, -0.02;
     // Both implementations over every frame: u1, u2 must agree to 1e-12, else the floor is wrong.
-    const VfoParams& p = paper_config().experiment.loop.controller;
+    const VfoParams& p = paper_config().experiment.loop.vfo;
     VfoController controller(p);
     PlainVfo plain{p.k1, p.kp, p.epsilon};
     double worst = 0.0;
@@ -101,7 +101,7 @@ const LawInputs& law_inputs() {
 void BM_VfoLaw_controller(benchmark::State& state) {
   const auto& frames = paper_frames();
   const LawInputs& in = law_inputs();
-  VfoController controller(paper_config().experiment.loop.controller);
+  VfoController controller(paper_config().experiment.loop.vfo);
   std::size_t i = 0;
   for (auto _ : state) {
     const Frame& f = frames[i];
@@ -116,7 +116,7 @@ BENCHMARK(BM_VfoLaw_controller);
 void BM_VfoLaw_floor(benchmark::State& state) {
   const auto& frames = paper_frames();
   const LawInputs& in = law_inputs();
-  const VfoParams& p = paper_config().experiment.loop.controller;
+  const VfoParams& p = paper_config().experiment.loop.vfo;
   PlainVfo plain{p.k1, p.kp, p.epsilon};
   const SkidSlip& sl = in.slip;
   std::size_t i = 0;
@@ -418,7 +418,7 @@ struct PlainLoop {
       : circle(cfg.trajectory.circle),
         axes{PlainAxis(p.filter.theta), PlainAxis(p.filter.position), PlainAxis(p.filter.position)},
         observer(p.observer, p.filter),
-        law{p.controller.k1, p.controller.kp, p.controller.epsilon},
+        law{p.vfo.k1, p.vfo.kp, p.vfo.epsilon},
         half_track(0.5 * p.wheels.track_width), wheel_radius(p.wheels.wheel_radius), track_width(p.wheels.track_width),
         omega_max(p.wheels.omega_max), t0(-cfg.experiment.schedule.warmup) {}
 

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AUTH_MAX_AGE_US', 'AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ClosedLoopSim', 'ClosedLoopStep', 'ConfigKey', 'CorrectedReference', 'DflController', 'DflParams', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KanayamaController', 'KanayamaParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'LtvUnicycleController', 'LtvUnicycleParams', 'Mtv3Params', 'Mtv3Plant', 'PI', 'PoseFilter', 'PoseFilterParams', 'RamseteController', 'RamseteParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'SkidSlipObserverParams', 'StationCore', 'TrackerOutput', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'apply_overrides', 'apply_overrides_toml', 'atan2c', 'compensation_at', 'config_keys', 'config_keys_markdown', 'default_experiment_config', 'ground_preset', 'ground_preset_names', 'load_experiment_config_file', 'make_trajectory', 'paper_experiment_config', 'parse_experiment_config', 'parse_toml', 'run_experiment', 'skid_corrected_reference', 'to_toml', 'validate_config', 'wrap_angle']
+__all__: list[str] = ['AUTH_MAX_AGE_US', 'AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ClosedLoopSim', 'ClosedLoopStep', 'ConfigKey', 'CorrectedReference', 'DflController', 'DflParams', 'ESTIMATOR_KINDS', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KanayamaController', 'KanayamaParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'LtvUnicycleController', 'LtvUnicycleParams', 'Mtv3Params', 'Mtv3Plant', 'PAPER_GROUNDS', 'PI', 'PoseFilter', 'PoseFilterParams', 'RamseteController', 'RamseteParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'SkidSlipObserverParams', 'StationCore', 'StationGuardParams', 'TRACKER_KINDS', 'TRAJECTORY_TYPES', 'TrackerOutput', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'apply_overrides', 'apply_overrides_toml', 'atan2c', 'compensation_at', 'config_keys', 'config_keys_markdown', 'default_experiment_config', 'ground_preset', 'ground_preset_names', 'load_experiment_config_file', 'make_trajectory', 'paper_experiment_config', 'parse_experiment_config', 'parse_toml', 'run_experiment', 'skid_corrected_reference', 'to_toml', 'validate_config', 'wrap_angle']
 class AngleUnwrapper:
     """
     Makes a stream of wrapped angles continuous.
@@ -109,62 +109,69 @@ class CircleParams:
     Circle; defaults are the paper's.
     """
     _fields: typing.ClassVar[tuple] = ('radius', 'speed', 'center_x', 'center_y', 'start_phase', 'counterclockwise', 'backward')
-    counterclockwise: bool
     def __copy__(self) -> CircleParams:
         ...
     def __deepcopy__(self, memo: dict) -> CircleParams:
         ...
-    def __init__(self, *, radius: float = ..., speed: float = ..., center_x: float = ..., center_y: float = ..., start_phase: float = ..., counterclockwise: typing.Any = ..., backward: bool = ...) -> None:
+    def __init__(self, *, radius: float = ..., speed: float = ..., center_x: float = ..., center_y: float = ..., start_phase: float = ..., counterclockwise: bool = ..., backward: bool = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
     def backward(self) -> bool:
         """
-        reverse gear (u2t < 0)
+        driven in reverse gear (u2t < 0)
         """
     @backward.setter
-    def backward(self, arg0: bool) -> None:
+    def backward(self, arg1: bool) -> None:
         ...
     @property
     def center_x(self) -> float:
         """
-        [m]
+        centre x [m]; plausible range [-10000.0, 10000.0] (within 10 km (the station rejects poses beyond 100 m))
         """
     @center_x.setter
-    def center_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def center_x(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def center_y(self) -> float:
         """
-        [m]
+        centre y [m]; plausible range [-10000.0, 10000.0] (within 10 km (the station rejects poses beyond 100 m))
         """
     @center_y.setter
-    def center_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def center_y(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def counterclockwise(self) -> bool:
+        """
+        turning direction
+        """
+    @counterclockwise.setter
+    def counterclockwise(self, arg1: bool) -> None:
         ...
     @property
     def radius(self) -> float:
         """
-        [m]
+        circle radius [m]; plausible range (0.0, 1000.0] (> 0; a lab floor, not a race track)
         """
     @radius.setter
-    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def radius(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def speed(self) -> float:
         """
-        |u2t| [m/s]
+        |u2t| > 0; u1t = speed / radius [m/s]; plausible range (0.0, 10.0] (> 0; 10 m/s is 6× the MTv3's top speed r·ω_max)
         """
     @speed.setter
-    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def start_phase(self) -> float:
         """
-        [rad]
+        polar angle of the start point about the centre [rad]; plausible range [-1000.0, 1000.0] (an angle; beyond ±1000 rad a typo)
         """
     @start_phase.setter
-    def start_phase(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def start_phase(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class CircleTrajectory(Trajectory):
     def __init__(self, params: CircleParams = ...) -> None:
@@ -177,46 +184,53 @@ class LineParams:
     Straight line.
     """
     _fields: typing.ClassVar[tuple] = ('start_x', 'start_y', 'heading', 'speed', 'backward')
-    backward: bool
     def __copy__(self) -> LineParams:
         ...
     def __deepcopy__(self, memo: dict) -> LineParams:
         ...
-    def __init__(self, *, start_x: float = ..., start_y: float = ..., heading: float = ..., speed: float = ..., backward: typing.Any = ...) -> None:
+    def __init__(self, *, start_x: float = ..., start_y: float = ..., heading: float = ..., speed: float = ..., backward: bool = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
+    def backward(self) -> bool:
+        """
+        driven in reverse gear (u2t < 0)
+        """
+    @backward.setter
+    def backward(self, arg1: bool) -> None:
+        ...
+    @property
     def heading(self) -> float:
         """
-        [rad]
+        direction of travel along the line [rad]; plausible range [-1000.0, 1000.0] (an angle; beyond ±1000 rad a typo)
         """
     @heading.setter
-    def heading(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def heading(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def speed(self) -> float:
         """
-        |u2t| [m/s]
+        |u2t| > 0 [m/s]; plausible range (0.0, 10.0] (> 0; 10 m/s is 6× the MTv3's top speed r·ω_max)
         """
     @speed.setter
-    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def start_x(self) -> float:
         """
-        [m]
+        start x [m]; plausible range [-10000.0, 10000.0] (within 10 km (the station rejects poses beyond 100 m))
         """
     @start_x.setter
-    def start_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def start_x(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def start_y(self) -> float:
         """
-        [m]
+        start y [m]; plausible range [-10000.0, 10000.0] (within 10 km (the station rejects poses beyond 100 m))
         """
     @start_y.setter
-    def start_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def start_y(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class LineTrajectory(Trajectory):
     def __init__(self, params: LineParams = ...) -> None:
@@ -229,62 +243,69 @@ class SinusoidParams:
     Sinusoid about a straight axis.
     """
     _fields: typing.ClassVar[tuple] = ('start_x', 'start_y', 'heading', 'axis_speed', 'amplitude', 'angular_frequency', 'backward')
-    backward: bool
     def __copy__(self) -> SinusoidParams:
         ...
     def __deepcopy__(self, memo: dict) -> SinusoidParams:
         ...
-    def __init__(self, *, start_x: float = ..., start_y: float = ..., heading: float = ..., axis_speed: float = ..., amplitude: float = ..., angular_frequency: float = ..., backward: typing.Any = ...) -> None:
+    def __init__(self, *, start_x: float = ..., start_y: float = ..., heading: float = ..., axis_speed: float = ..., amplitude: float = ..., angular_frequency: float = ..., backward: bool = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
     def amplitude(self) -> float:
         """
-        [m]
+        amplitude a ≥ 0 across the axis [m]; plausible range [0.0, 1000.0] (≥ 0; a lab floor, not a race track)
         """
     @amplitude.setter
-    def amplitude(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def amplitude(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def angular_frequency(self) -> float:
         """
-        [rad/s]
+        angular frequency ω ≥ 0 in time [rad/s]; plausible range [0.0, 1000.0] (≥ 0; above 1000 rad/s beyond any camera rate)
         """
     @angular_frequency.setter
-    def angular_frequency(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def angular_frequency(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def axis_speed(self) -> float:
         """
-        [m/s]
+        speed v > 0 along the axis [m/s]; plausible range (0.0, 10.0] (> 0; 10 m/s is 6× the MTv3's top speed r·ω_max)
         """
     @axis_speed.setter
-    def axis_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def axis_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def backward(self) -> bool:
+        """
+        driven in reverse gear (u2t < 0)
+        """
+    @backward.setter
+    def backward(self, arg1: bool) -> None:
         ...
     @property
     def heading(self) -> float:
         """
-        [rad]
+        direction of the sinusoid's axis [rad]; plausible range [-1000.0, 1000.0] (an angle; beyond ±1000 rad a typo)
         """
     @heading.setter
-    def heading(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def heading(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def start_x(self) -> float:
         """
-        [m]
+        start x [m]; plausible range [-10000.0, 10000.0] (within 10 km (the station rejects poses beyond 100 m))
         """
     @start_x.setter
-    def start_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def start_x(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def start_y(self) -> float:
         """
-        [m]
+        start y [m]; plausible range [-10000.0, 10000.0] (within 10 km (the station rejects poses beyond 100 m))
         """
     @start_y.setter
-    def start_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def start_y(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SinusoidTrajectory(Trajectory):
     def __init__(self, params: SinusoidParams = ...) -> None:
@@ -297,46 +318,53 @@ class LemniscateParams:
     Figure eight (lemniscate of Gerono).
     """
     _fields: typing.ClassVar[tuple] = ('center_x', 'center_y', 'size', 'angular_frequency', 'backward')
-    backward: bool
     def __copy__(self) -> LemniscateParams:
         ...
     def __deepcopy__(self, memo: dict) -> LemniscateParams:
         ...
-    def __init__(self, *, center_x: float = ..., center_y: float = ..., size: float = ..., angular_frequency: float = ..., backward: typing.Any = ...) -> None:
+    def __init__(self, *, center_x: float = ..., center_y: float = ..., size: float = ..., angular_frequency: float = ..., backward: bool = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
     def angular_frequency(self) -> float:
         """
-        [rad/s]
+        angular frequency ω > 0 (one lap 2π/ω) [rad/s]; plausible range (0.0, 1000.0] (> 0; above 1000 rad/s beyond any camera rate)
         """
     @angular_frequency.setter
-    def angular_frequency(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def angular_frequency(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def backward(self) -> bool:
+        """
+        driven in reverse gear (u2t < 0)
+        """
+    @backward.setter
+    def backward(self, arg1: bool) -> None:
         ...
     @property
     def center_x(self) -> float:
         """
-        [m]
+        centre x [m]; plausible range [-10000.0, 10000.0] (within 10 km (the station rejects poses beyond 100 m))
         """
     @center_x.setter
-    def center_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def center_x(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def center_y(self) -> float:
         """
-        [m]
+        centre y [m]; plausible range [-10000.0, 10000.0] (within 10 km (the station rejects poses beyond 100 m))
         """
     @center_y.setter
-    def center_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def center_y(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def size(self) -> float:
         """
-        [m]
+        half-width a > 0 of the figure eight [m]; plausible range (0.0, 1000.0] (> 0; a lab floor, not a race track)
         """
     @size.setter
-    def size(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def size(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class LemniscateTrajectory(Trajectory):
     def __init__(self, params: LemniscateParams = ...) -> None:
@@ -409,26 +437,26 @@ class VfoParams:
     @property
     def epsilon(self) -> float:
         """
-        radius of the H*=0 vicinity > 0 [m/s]
+        radius ε > 0 of the vicinity of H* = 0 in which θ_a is held (section 3) [m/s]; plausible range (0.0, 10.0] (ε > 0; a vicinity above 10 m/s holds θ_a for ever on any ground robot)
         """
     @epsilon.setter
-    def epsilon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def epsilon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def k1(self) -> float:
         """
-        orienting gain > 0 [1/s]
+        orienting gain k1 > 0 of (19) [1/s]; plausible range (0.0, 1000.0] (k1 > 0 (19); a heading gain above 1000 1/s is beyond any camera rate)
         """
     @k1.setter
-    def k1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def k1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kp(self) -> float:
         """
-        position gain > 0 [1/s]
+        position gain kp > 0 of (22) [1/s]; plausible range (0.0, 1000.0] (kp > 0 (22); a position gain above 1000 1/s is beyond any camera rate)
         """
     @kp.setter
-    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kp(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class VfoOutput:
     """
@@ -630,18 +658,18 @@ class RamseteParams:
     @property
     def b(self) -> float:
         """
-        [rad^2/m^2]
+        aggressiveness b > 0 of RAMSETE (WPILib default 2) [rad²/m²]; plausible range (0.0, 1000.0] (b > 0; WPILib suggests 2)
         """
     @b.setter
-    def b(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def b(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def zeta(self) -> float:
         """
-        [-]
+        damping ζ ∈ (0, 1) of RAMSETE (WPILib default 0.7); plausible range (0.0, 1.0) (the RAMSETE damping is defined in (0, 1))
         """
     @zeta.setter
-    def zeta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def zeta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class RamseteController:
     """
@@ -674,26 +702,26 @@ class KanayamaParams:
     @property
     def ktheta(self) -> float:
         """
-        [1/m]
+        heading gain K_θ > 0 (Kanayama et al. 1990: 0.16 1/cm) [1/m]; plausible range (0.0, 1000.0] (K_θ > 0; Kanayama's 16 1/m times 60)
         """
     @ktheta.setter
-    def ktheta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def ktheta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kx(self) -> float:
         """
-        [1/s]
+        longitudinal gain K_x > 0 (Kanayama et al. 1990: 10) [1/s]; plausible range (0.0, 1000.0] (K_x > 0; above 1000 1/s beyond any camera rate)
         """
     @kx.setter
-    def kx(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kx(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def ky(self) -> float:
         """
-        [1/m^2]
+        lateral gain K_y > 0 (Kanayama et al. 1990: 6.4e-3 1/cm²) [1/m²]; plausible range (0.0, 10000.0] (K_y > 0; Kanayama's 64 1/m² times 150)
         """
     @ky.setter
-    def ky(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def ky(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class KanayamaController:
     """
@@ -726,50 +754,50 @@ class LtvUnicycleParams:
     @property
     def period(self) -> float:
         """
-        [s]
+        discretisation period T > 0 of the LQR: the frame period 1/[sensor] rate [s]; plausible range [1e-04, 1.0] (a frame period of a 1 Hz … 10 kHz camera)
         """
     @period.setter
-    def period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def period(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def q_theta(self) -> float:
         """
-        [rad]
+        tolerated heading error (WPILib 2) [rad]; plausible range (0.0, 100.0] (a tolerance beyond 100 rad means no heading feedback)
         """
     @q_theta.setter
-    def q_theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def q_theta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def q_x(self) -> float:
         """
-        [m]
+        tolerated longitudinal error, Q = diag(1/q²) (Bryson; WPILib 0.0625) [m]; plausible range (0.0, 100.0] (a tolerance beyond 100 m means no position feedback)
         """
     @q_x.setter
-    def q_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def q_x(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def q_y(self) -> float:
         """
-        [m]
+        tolerated lateral error (WPILib 0.125) [m]; plausible range (0.0, 100.0] (a tolerance beyond 100 m means no position feedback)
         """
     @q_y.setter
-    def q_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def q_y(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def r_omega(self) -> float:
         """
-        [rad/s]
+        tolerated yaw-rate correction (WPILib 2) [rad/s]; plausible range (0.0, 1000.0] (beyond 1000 rad/s no ground robot follows the correction)
         """
     @r_omega.setter
-    def r_omega(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def r_omega(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def r_v(self) -> float:
         """
-        [m/s]
+        tolerated speed correction, R = diag(1/r²) (WPILib 1) [m/s]; plausible range (0.0, 100.0] (beyond 100 m/s no ground robot follows the correction)
         """
     @r_v.setter
-    def r_v(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def r_v(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class LtvUnicycleController:
     """
@@ -806,34 +834,34 @@ class DflParams:
     @property
     def kd(self) -> float:
         """
-        [1/s]
+        velocity gain kd > 0 of the linearised output [1/s]; plausible range (0.0, 1000.0] (kd > 0; above 1000 1/s beyond any camera rate)
         """
     @kd.setter
-    def kd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kd(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kp(self) -> float:
         """
-        [1/s^2]
+        position gain kp > 0 of the linearised output y = (x, y) [1/s²]; plausible range (0.0, 10000.0] (kp > 0; above 1e4 1/s² beyond any camera rate)
         """
     @kp.setter
-    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kp(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def min_speed(self) -> float:
         """
-        [m/s]
+        |ξ| below this divides by ±min_speed (the singularity ξ = 0) [m/s]; plausible range (0.0, 10.0] (> 0 (the singularity); above any ground robot's speed)
         """
     @min_speed.setter
-    def min_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def min_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def period(self) -> float:
         """
-        [s]
+        integration period T > 0 of the speed state ξ: the frame period 1/[sensor] rate [s]; plausible range [1e-04, 1.0] (a frame period of a 1 Hz … 10 kHz camera)
         """
     @period.setter
-    def period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def period(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class DflController:
     """
@@ -871,26 +899,26 @@ class WheelParams:
     @property
     def omega_max(self) -> float:
         """
-        [rad/s]
+        largest wheel speed command; larger pairs are rescaled, curvature kept [rad/s]; plausible range (0.0, 10000.0] (> 0; 1e4 rad/s is ~100 000 rpm at the wheel)
         """
     @omega_max.setter
-    def omega_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def omega_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def track_width(self) -> float:
         """
-        [m]
+        controller's track width b (default: [robot] track_width) [m]; plausible range (0.0, 10.0] (> 0; a robot up to 10 m wide)
         """
     @track_width.setter
-    def track_width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def track_width(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def wheel_radius(self) -> float:
         """
-        [m]
+        controller's wheel radius r (default: [robot] wheel_radius) [m]; plausible range (0.0, 1.0] (> 0; a wheel up to 2 m across)
         """
     @wheel_radius.setter
-    def wheel_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def wheel_radius(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class WheelCommand:
     """
@@ -965,39 +993,51 @@ class KalmanAxisParams:
         ...
     @property
     def initial_sigma_a(self) -> float:
-        ...
+        """
+        initial acceleration spread σa0 of P0 [m/s² | rad/s²]; plausible range (0.0, 10000.0] (> 0; beyond 1e4 m/s² (rad/s²) P0 is ill-conditioned)
+        """
     @initial_sigma_a.setter
-    def initial_sigma_a(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def initial_sigma_a(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def initial_sigma_v(self) -> float:
-        ...
+        """
+        initial velocity spread σv0 of P0 [m/s | rad/s]; plausible range (0.0, 1000.0] (> 0; beyond 1000 m/s (rad/s) P0 is ill-conditioned)
+        """
     @initial_sigma_v.setter
-    def initial_sigma_v(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def initial_sigma_v(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sigma_a(self) -> float:
-        ...
+        """
+        process noise σa on the acceleration per step (27) [m/s² | rad/s²]; plausible range [0.0, 1000.0] (≥ 0; 1000 m/s² (rad/s²) per step is no model at all)
+        """
     @sigma_a.setter
-    def sigma_a(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def sigma_a(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sigma_q(self) -> float:
-        ...
+        """
+        process noise σq on the displacement per step (27) [m | rad]; plausible range [0.0, 100.0] (≥ 0; 100 m (rad) per step is no model at all)
+        """
     @sigma_q.setter
-    def sigma_q(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def sigma_q(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sigma_v(self) -> float:
-        ...
+        """
+        process noise σv on the velocity per step (27) [m/s | rad/s]; plausible range [0.0, 100.0] (≥ 0; 100 m/s (rad/s) per step is no model at all)
+        """
     @sigma_v.setter
-    def sigma_v(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def sigma_v(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sigma_y(self) -> float:
-        ...
+        """
+        measurement noise σy (28) [m | rad]; plausible range (0.0, 10.0] (> 0; a camera with 10 m (rad) noise measures nothing)
+        """
     @sigma_y.setter
-    def sigma_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def sigma_y(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class KalmanAxis:
     """
@@ -1084,15 +1124,29 @@ class PoseFilterParams:
     Noise models of the theta and x/y axes.
     """
     _fields: typing.ClassVar[tuple] = ('theta', 'position')
-    position: KalmanAxisParams
-    theta: KalmanAxisParams
     def __copy__(self) -> PoseFilterParams:
         ...
     def __deepcopy__(self, memo: dict) -> PoseFilterParams:
         ...
-    def __init__(self, *, theta: typing.Any = ..., position: typing.Any = ...) -> None:
+    def __init__(self, *, theta: KalmanAxisParams = ..., position: KalmanAxisParams = ...) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    @property
+    def position(self) -> KalmanAxisParams:
+        """
+        Kalman filters of x and y (27)–(28)
+        """
+    @position.setter
+    def position(self, arg1: KalmanAxisParams) -> None:
+        ...
+    @property
+    def theta(self) -> KalmanAxisParams:
+        """
+        Kalman filter of θ (27)–(28)
+        """
+    @theta.setter
+    def theta(self, arg1: KalmanAxisParams) -> None:
         ...
 class PoseFilter:
     """
@@ -1128,110 +1182,130 @@ class SkidSlipEstimatorParams:
     Cautious coefficients (paper: 0.45, 0.4, 0.4) and T_f.
     """
     _fields: typing.ClassVar[tuple] = ('delta_omega', 'delta_x', 'delta_y', 'u2_rate_time_constant', 'align_to_filter_time')
-    align_to_filter_time: bool
     def __copy__(self) -> SkidSlipEstimatorParams:
         ...
     def __deepcopy__(self, memo: dict) -> SkidSlipEstimatorParams:
         ...
-    def __init__(self, *, delta_omega: float = ..., delta_x: float = ..., delta_y: float = ..., u2_rate_time_constant: float = ..., align_to_filter_time: typing.Any = ...) -> None:
+    def __init__(self, *, delta_omega: float = ..., delta_x: float = ..., delta_y: float = ..., u2_rate_time_constant: float = ..., align_to_filter_time: bool = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
-    def delta_omega(self) -> float:
+    def align_to_filter_time(self) -> bool:
+        """
+        project u2⁻ on the heading at t + T/2, the instant ẑ_v refers to (false: literal (30)–(31))
+        """
+    @align_to_filter_time.setter
+    def align_to_filter_time(self, arg1: bool) -> None:
         ...
+    @property
+    def delta_omega(self) -> float:
+        """
+        cautious coefficient δω ∈ [0, 1] of (29); plausible range [0.0, 1.0] (a cautious coefficient of (29))
+        """
     @delta_omega.setter
-    def delta_omega(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def delta_omega(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def delta_x(self) -> float:
-        ...
+        """
+        cautious coefficient δx ∈ [0, 1] of (30); plausible range [0.0, 1.0] (a cautious coefficient of (30))
+        """
     @delta_x.setter
-    def delta_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def delta_x(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def delta_y(self) -> float:
-        ...
+        """
+        cautious coefficient δy ∈ [0, 1] of (31); plausible range [0.0, 1.0] (a cautious coefficient of (31))
+        """
     @delta_y.setter
-    def delta_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def delta_y(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def u2_rate_time_constant(self) -> float:
         """
-        [s]
+        time constant T_f > 0 of the low-pass on the finite difference of u2 [s]; plausible range (0.0, 100.0] (T_f > 0; a low-pass slower than 100 s never follows u2)
         """
     @u2_rate_time_constant.setter
-    def u2_rate_time_constant(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def u2_rate_time_constant(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SkidSlipObserverParams:
     """
     Extended-state skid-slip observer (kind 'observer').
     """
     _fields: typing.ClassVar[tuple] = ('position_noise', 'heading_noise', 'skid_rate', 'yaw_skid_rate', 'coefficient_rate', 'drift_rate', 'feedforward', 'max_skid_angle')
-    feedforward: bool
     def __copy__(self) -> SkidSlipObserverParams:
         ...
     def __deepcopy__(self, memo: dict) -> SkidSlipObserverParams:
         ...
-    def __init__(self, *, position_noise: float = ..., heading_noise: float = ..., skid_rate: float = ..., yaw_skid_rate: float = ..., coefficient_rate: float = ..., drift_rate: float = ..., feedforward: typing.Any = ..., max_skid_angle: float = ...) -> None:
+    def __init__(self, *, position_noise: float = ..., heading_noise: float = ..., skid_rate: float = ..., yaw_skid_rate: float = ..., coefficient_rate: float = ..., drift_rate: float = ..., feedforward: bool = ..., max_skid_angle: float = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
     def coefficient_rate(self) -> float:
         """
-        [s per sqrt(s)]
+        random-walk rate of the skid's coefficients on the lateral/longitudinal acceleration [s per √s]; plausible range [0.0, 100.0] (≥ 0; 100 s per √s is no model at all)
         """
     @coefficient_rate.setter
-    def coefficient_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def coefficient_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def drift_rate(self) -> float:
         """
-        [m/s per sqrt(s)]
+        random-walk rate of the world-frame drift (a sloped floor) [m/s per √s]; plausible range [0.0, 100.0] (≥ 0; 100 m/s per √s is no model at all)
         """
     @drift_rate.setter
-    def drift_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def drift_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def feedforward(self) -> bool:
+        """
+        learn the skid's dependence on the reference accelerations (false: constant terms only)
+        """
+    @feedforward.setter
+    def feedforward(self, arg1: bool) -> None:
         ...
     @property
     def heading_noise(self) -> float:
         """
-        [rad/sqrt(s)]
+        heading change the skid model does not explain, per √s; 0: σy(θ)/√T [rad/√s]; plausible range [0.0, 10.0] (≥ 0; 10 rad/√s is no model at all)
         """
     @heading_noise.setter
-    def heading_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def heading_noise(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_skid_angle(self) -> float:
         """
-        [rad]
+        largest skid angle atan(|v_s^l|/|u2t|) fed back: beyond it the wheels slide [rad]; plausible range [0.0, 1.5] (an angle below π/2 (the observer's own check))
         """
     @max_skid_angle.setter
-    def max_skid_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def max_skid_angle(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def position_noise(self) -> float:
         """
-        [m/sqrt(s)]
+        displacement the skid model does not explain, per √s; 0: one vision σy per frame (σy/√T) [m/√s]; plausible range [0.0, 10.0] (≥ 0; 10 m/√s is no model at all)
         """
     @position_noise.setter
-    def position_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def position_noise(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def skid_rate(self) -> float:
         """
-        [m/s per sqrt(s)]
+        random-walk rate of the constant robot-frame skid [m/s per √s]; plausible range (0.0, 100.0] (> 0; 100 m/s per √s is no model at all)
         """
     @skid_rate.setter
-    def skid_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def skid_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def yaw_skid_rate(self) -> float:
         """
-        [rad/s per sqrt(s)]
+        random-walk rate of the constant yaw-rate skid [rad/s per √s]; plausible range (0.0, 100.0] (> 0; 100 rad/s per √s is no model at all)
         """
     @yaw_skid_rate.setter
-    def yaw_skid_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def yaw_skid_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SkidSlipEstimate:
     """
@@ -1345,82 +1419,93 @@ class GroundParams:
     Wheel-ground friction (regularised Coulomb).
     """
     _fields: typing.ClassVar[tuple] = ('name', 'mu', 'creep_longitudinal', 'creep_lateral', 'support_mu', 'support_creep', 'mu_variation', 'patch_size', 'field_seed', 'field_grid')
-    name: str
     def __copy__(self) -> GroundParams:
         ...
     def __deepcopy__(self, memo: dict) -> GroundParams:
         ...
-    def __init__(self, *, name: typing.Any = ..., mu: float = ..., creep_longitudinal: float = ..., creep_lateral: float = ..., support_mu: float = ..., support_creep: float = ..., mu_variation: float = ..., patch_size: float = ..., field_seed: int = ..., field_grid: bool = ...) -> None:
+    def __init__(self, *, name: str = ..., mu: float = ..., creep_longitudinal: float = ..., creep_lateral: float = ..., support_mu: float = ..., support_creep: float = ..., mu_variation: float = ..., patch_size: float = ..., field_seed: int = ..., field_grid: bool = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
     def creep_lateral(self) -> float:
         """
-        [m/s]
+        the same, lateral direction [m/s]; plausible range (0.0, 10.0] (> 0; above 10 m/s there is no traction)
         """
     @creep_lateral.setter
-    def creep_lateral(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def creep_lateral(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def creep_longitudinal(self) -> float:
         """
-        [m/s]
+        longitudinal slip speed at which the force reaches tanh(1) of μN [m/s]; plausible range (0.0, 10.0] (> 0; above 10 m/s there is no traction)
         """
     @creep_longitudinal.setter
-    def creep_longitudinal(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def creep_longitudinal(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def field_grid(self) -> bool:
         """
-        sample the friction field from its interpolation grid (False: the exact mode sums)
+        sample the friction field from its interpolation grid (false: the exact sum of modes, to check the grid)
         """
     @field_grid.setter
-    def field_grid(self, arg0: bool) -> None:
+    def field_grid(self, arg1: bool) -> None:
         ...
     @property
     def field_seed(self) -> int:
         """
-        seed of the friction field
+        seed of the friction field's realisation
         """
     @field_seed.setter
-    def field_seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def field_seed(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def mu(self) -> float:
-        ...
+        """
+        wheel–ground Coulomb coefficient (force saturates at μN); plausible range (0.0, 10.0] (> 0; rubber on dry concrete is ~1, adhesives ~3)
+        """
     @mu.setter
-    def mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mu_variation(self) -> float:
         """
-        [-] relative RMS of the friction field
+        relative RMS of μ over the ground, in [0, 1] (0: uniform ground); plausible range [0.0, 1.0] (a relative RMS in [0, 1])
         """
     @mu_variation.setter
-    def mu_variation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu_variation(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def name(self) -> str:
+        """
+        preset name ("A", "C+overrides", "custom"), for messages and logs
+        """
+    @name.setter
+    def name(self, arg1: str) -> None:
         ...
     @property
     def patch_size(self) -> float:
         """
-        [m] friction patch size
+        size of the friction patches [m]; plausible range (0.0, 1000.0] (> 0; patches beyond 1 km are one uniform ground)
         """
     @patch_size.setter
-    def patch_size(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def patch_size(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def support_creep(self) -> float:
         """
-        [m/s]
+        regularisation speed of the support friction [m/s]; plausible range (0.0, 10.0] (> 0; as the creep speeds)
         """
     @support_creep.setter
-    def support_creep(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def support_creep(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def support_mu(self) -> float:
-        ...
+        """
+        Coulomb coefficient of the passive support; plausible range [0.0, 10.0] (≥ 0; as μ)
+        """
     @support_mu.setter
-    def support_mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def support_mu(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Mtv3Params:
     """
@@ -1438,124 +1523,130 @@ class Mtv3Params:
     @property
     def com_offset(self) -> float:
         """
-        [m]
+        centre of mass ahead (+) of the wheel axle [m]; plausible range [-10.0, 10.0] (within a robot 20 m long)
         """
     @com_offset.setter
-    def com_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def com_offset(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def dt(self) -> float:
         """
-        [s]
+        largest RK4 step of the plant (stiff grounds are sub-stepped) [s]; plausible range [1e-05, 0.001] (the plant's own bounds: ≥ 1e-5 s (cost), ≤ 1 ms (accuracy))
         """
     @dt.setter
-    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dt(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def free_speed(self) -> float:
         """
-        [rad/s]
+        no-load wheel speed at full voltage (back-EMF limit) [rad/s]; plausible range (0.0, 10000.0] (> 0; 1e4 rad/s is ~100 000 rpm at the wheel)
         """
     @free_speed.setter
-    def free_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def free_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def gravity(self) -> float:
         """
-        [m/s^2]
+        gravitational acceleration [m/s²]; plausible range (0.0, 100.0] (> 0; any planet (Earth 9.81))
         """
     @gravity.setter
-    def gravity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def gravity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mass(self) -> float:
         """
-        [kg]
+        robot mass [kg]; plausible range (0.0, 1000.0] (a mobile robot, not a vehicle: up to a tonne)
         """
     @mass.setter
-    def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mass(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def motor_time_constant(self) -> float:
         """
-        [s]
+        lag from torque demand to torque [s]; plausible range (0.0, 10.0] (> 0; a motor slower than 10 s is no actuator)
         """
     @motor_time_constant.setter
-    def motor_time_constant(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def motor_time_constant(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def pi_antiwindup(self) -> float:
-        ...
+        """
+        back-calculation rate of the PI anti-windup [1/s]; plausible range [0.0, 1e+06] (≥ 0; beyond 1e6 1/s faster than the plant step)
+        """
     @pi_antiwindup.setter
-    def pi_antiwindup(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def pi_antiwindup(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def pi_ki(self) -> float:
-        ...
+        """
+        integral gain of the on-board wheel-speed PI loop [N m/rad]; plausible range [0.0, 1e+06] (≥ 0; beyond 1e6 N m/rad the PI is unstable at the plant step)
+        """
     @pi_ki.setter
-    def pi_ki(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def pi_ki(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def pi_kp(self) -> float:
-        ...
+        """
+        proportional gain of the on-board wheel-speed PI loop [N m s/rad]; plausible range (0.0, 10000.0] (> 0; beyond 1e4 N m s/rad the PI is unstable at the plant step)
+        """
     @pi_kp.setter
-    def pi_kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def pi_kp(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stall_torque(self) -> float:
         """
-        [N m]
+        current-limited motor torque at the wheel [N m]; plausible range (0.0, 10000.0] (> 0; up to a tonne-sized robot)
         """
     @stall_torque.setter
-    def stall_torque(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def stall_torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def support_x(self) -> float:
         """
-        [m]
+        passive support (skid) position ahead (+) of the axle [m]; plausible range [-10.0, 10.0] (within a robot 20 m long)
         """
     @support_x.setter
-    def support_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def support_x(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def track_width(self) -> float:
         """
-        [m]
+        distance b between the wheel contact points [m]; plausible range (0.0, 10.0] (> 0; a robot up to 10 m wide)
         """
     @track_width.setter
-    def track_width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def track_width(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def wheel_damping(self) -> float:
         """
-        [N m s/rad]
+        gearbox viscous loss at the wheel [N m s/rad]; plausible range [0.0, 100.0] (≥ 0; beyond 100 N m s/rad the wheel cannot turn)
         """
     @wheel_damping.setter
-    def wheel_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def wheel_damping(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def wheel_inertia(self) -> float:
         """
-        [kg m^2]
+        wheel + reflected rotor inertia about the wheel axis [kg m²]; plausible range (0.0, 10.0] (> 0; a 2 m wheel of 20 kg is 10 kg m²)
         """
     @wheel_inertia.setter
-    def wheel_inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def wheel_inertia(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def wheel_radius(self) -> float:
         """
-        [m]
+        wheel radius r of the real robot [m]; plausible range (0.0, 1.0] (> 0; a wheel up to 2 m across)
         """
     @wheel_radius.setter
-    def wheel_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def wheel_radius(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def yaw_inertia(self) -> float:
         """
-        [kg m^2]
+        yaw inertia about the centre of mass [kg m²]; plausible range (0.0, 1000.0] (> 0; up to a tonne-sized robot)
         """
     @yaw_inertia.setter
-    def yaw_inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def yaw_inertia(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class TrueSkidSlip:
     """
@@ -1680,51 +1771,59 @@ class VisionSensorParams:
         ...
     @property
     def drop_burst_length(self) -> int:
-        ...
+        """
+        length of each drop burst (≥ 1) [frames]; plausible range [1.0, 1e+06] (≥ 1 frame; 1e6 frames is 4 h dark at 64 Hz)
+        """
     @drop_burst_length.setter
-    def drop_burst_length(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def drop_burst_length(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def drop_probability(self) -> float:
-        ...
+        """
+        per frame, probability that a drop burst starts; plausible range [0.0, 1.0] (a probability)
+        """
     @drop_probability.setter
-    def drop_probability(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def drop_probability(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def latency_frames(self) -> int:
-        ...
+        """
+        delivery delay of each frame after exposure [frames]; plausible range [0.0, 31.0] (the simulated camera's delay ring holds 31 frames)
+        """
     @latency_frames.setter
-    def latency_frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def latency_frames(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def rate(self) -> float:
         """
-        [Hz]
+        frame rate of the camera (the paper's 64 Hz) [Hz]; plausible range [1.0, 10000.0] (1 Hz … 10 kHz: the station answers every frame over LCM; 1e9 Hz is a typo)
         """
     @rate.setter
-    def rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def seed(self) -> int:
-        ...
+        """
+        seed of the vision noise (a configuration file sets it from [experiment] seed)
+        """
     @seed.setter
-    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def seed(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def sigma_position(self) -> float:
         """
-        [m]
+        position noise per axis [m]; plausible range [0.0, 1.0] (≥ 0; a camera with 1 m noise measures nothing)
         """
     @sigma_position.setter
-    def sigma_position(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def sigma_position(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sigma_theta(self) -> float:
         """
-        [rad]
+        heading noise [rad]; plausible range [0.0, 3.15] (≥ 0; a heading noise beyond π measures nothing)
         """
     @sigma_theta.setter
-    def sigma_theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def sigma_theta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class VisionFrame:
     """
@@ -1787,50 +1886,134 @@ class TrackingLoopParams:
     """
     Parameters of every loop component.
     """
-    _fields: typing.ClassVar[tuple] = ('controller_kind', 'controller', 'ramsete', 'ltv', 'kanayama', 'dfl', 'filter', 'estimator_kind', 'estimator', 'observer', 'wheels', 'use_filtered_pose', 'compensation', 'vision_latency', 'predict_half_step')
-    compensation: bool
-    controller: VfoParams
-    dfl: DflParams
-    estimator: SkidSlipEstimatorParams
-    filter: PoseFilterParams
-    kanayama: KanayamaParams
-    ltv: LtvUnicycleParams
-    observer: SkidSlipObserverParams
-    predict_half_step: bool
-    ramsete: RamseteParams
-    use_filtered_pose: bool
-    wheels: WheelParams
+    _fields: typing.ClassVar[tuple] = ('controller_kind', 'vfo', 'ramsete', 'ltv', 'kanayama', 'dfl', 'filter', 'estimator_kind', 'paper', 'observer', 'wheels', 'use_filtered_pose', 'compensation', 'vision_latency', 'predict_half_step')
     def __copy__(self) -> TrackingLoopParams:
         ...
     def __deepcopy__(self, memo: dict) -> TrackingLoopParams:
         ...
-    def __init__(self, *, controller_kind: str = ..., controller: typing.Any = ..., ramsete: typing.Any = ..., ltv: typing.Any = ..., kanayama: typing.Any = ..., dfl: typing.Any = ..., filter: typing.Any = ..., estimator_kind: str = ..., estimator: typing.Any = ..., observer: typing.Any = ..., wheels: typing.Any = ..., use_filtered_pose: typing.Any = ..., compensation: typing.Any = ..., vision_latency: float = ..., predict_half_step: typing.Any = ...) -> None:
+    def __init__(self, *, controller_kind: str = ..., vfo: VfoParams = ..., ramsete: RamseteParams = ..., ltv: LtvUnicycleParams = ..., kanayama: KanayamaParams = ..., dfl: DflParams = ..., filter: PoseFilterParams = ..., estimator_kind: str = ..., paper: SkidSlipEstimatorParams = ..., observer: SkidSlipObserverParams = ..., wheels: WheelParams = ..., use_filtered_pose: bool = ..., compensation: bool = ..., vision_latency: float = ..., predict_half_step: bool = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
+    def compensation(self) -> bool:
+        """
+        initial compensator state of a station run (experiments follow [experiment] compensation_on)
+        """
+    @compensation.setter
+    def compensation(self, arg1: bool) -> None:
+        ...
+    @property
     def controller_kind(self) -> str:
         """
-        'vfo', 'ramsete', 'ltv', 'kanayama' or 'dfl'
+        the tracking law: one of TRACKER_KINDS
         """
     @controller_kind.setter
-    def controller_kind(self, arg0: str) -> None:
+    def controller_kind(self, arg1: str) -> None:
+        ...
+    @property
+    def dfl(self) -> DflParams:
+        """
+        gains of dynamic feedback linearisation (controller_kind 'dfl')
+        """
+    @dfl.setter
+    def dfl(self, arg1: DflParams) -> None:
         ...
     @property
     def estimator_kind(self) -> str:
         """
-        'paper' or 'observer'
+        the skid-slip estimator: one of ESTIMATOR_KINDS
         """
     @estimator_kind.setter
-    def estimator_kind(self, arg0: str) -> None:
+    def estimator_kind(self, arg1: str) -> None:
+        ...
+    @property
+    def filter(self) -> PoseFilterParams:
+        """
+        the three Kalman filters (27)–(28)
+        """
+    @filter.setter
+    def filter(self, arg1: PoseFilterParams) -> None:
+        ...
+    @property
+    def kanayama(self) -> KanayamaParams:
+        """
+        gains of Kanayama's law (controller_kind 'kanayama')
+        """
+    @kanayama.setter
+    def kanayama(self, arg1: KanayamaParams) -> None:
+        ...
+    @property
+    def ltv(self) -> LtvUnicycleParams:
+        """
+        tolerances of the LTV unicycle LQR (controller_kind 'ltv')
+        """
+    @ltv.setter
+    def ltv(self, arg1: LtvUnicycleParams) -> None:
+        ...
+    @property
+    def observer(self) -> SkidSlipObserverParams:
+        """
+        the extended-state observer (estimator_kind 'observer')
+        """
+    @observer.setter
+    def observer(self, arg1: SkidSlipObserverParams) -> None:
+        ...
+    @property
+    def paper(self) -> SkidSlipEstimatorParams:
+        """
+        the paper's estimator (29)–(33) (estimator_kind 'paper')
+        """
+    @paper.setter
+    def paper(self, arg1: SkidSlipEstimatorParams) -> None:
+        ...
+    @property
+    def predict_half_step(self) -> bool:
+        """
+        evaluate the law at the middle of the coming interval (removes the zero-order-hold error)
+        """
+    @predict_half_step.setter
+    def predict_half_step(self, arg1: bool) -> None:
+        ...
+    @property
+    def ramsete(self) -> RamseteParams:
+        """
+        gains of RAMSETE (controller_kind 'ramsete')
+        """
+    @ramsete.setter
+    def ramsete(self, arg1: RamseteParams) -> None:
+        ...
+    @property
+    def use_filtered_pose(self) -> bool:
+        """
+        feed the controller the filtered pose instead of the vision pose (paper: false)
+        """
+    @use_filtered_pose.setter
+    def use_filtered_pose(self, arg1: bool) -> None:
+        ...
+    @property
+    def vfo(self) -> VfoParams:
+        """
+        gains of the VFO law (10)–(20) (controller_kind 'vfo')
+        """
+    @vfo.setter
+    def vfo(self, arg1: VfoParams) -> None:
         ...
     @property
     def vision_latency(self) -> float:
         """
-        [s]
+        frames arrive this long after exposure (default: [sensor] latency_frames / rate) [s]; plausible range [0.0, 1.0] (a frame a second old is no pose to track with)
         """
     @vision_latency.setter
-    def vision_latency(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def vision_latency(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheels(self) -> WheelParams:
+        """
+        the controller's wheel model and command limit
+        """
+    @wheels.setter
+    def wheels(self, arg1: WheelParams) -> None:
         ...
 class FrameCounters:
     """
@@ -1962,72 +2145,114 @@ class ScheduleParams:
     Warm-up, duration and Table 1 schedule.
     """
     _fields: typing.ClassVar[tuple] = ('warmup', 'duration', 'warmup_compensation', 'compensation_on', 'initial_offset', 'start')
-    warmup_compensation: bool
     def __copy__(self) -> ScheduleParams:
         ...
     def __deepcopy__(self, memo: dict) -> ScheduleParams:
         ...
-    def __init__(self, *, warmup: float = ..., duration: float = ..., warmup_compensation: typing.Any = ..., compensation_on: list[tuple[float, float]] = ..., initial_offset: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., start: str = ...) -> None:
+    def __init__(self, *, warmup: float = ..., duration: float = ..., warmup_compensation: bool = ..., compensation_on: list[tuple[float, float]] = ..., initial_offset: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., start: str = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
     def compensation_on(self) -> list[tuple[float, float]]:
         """
-        list of (start, end) [s]
+        [start, end) intervals with the compensator ON, OFF elsewhere (Table 1) [s]; plausible range [-1e+06, 1e+06] (each start and end: finite times within 11 days)
         """
     @compensation_on.setter
-    def compensation_on(self, arg0: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]]) -> None:
+    def compensation_on(self, arg1: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]]) -> None:
         ...
     @property
     def duration(self) -> float:
         """
-        [s]
+        recorded time after the warm-up [s]; plausible range (0.0, 86400.0] (> 0; a day is 5.5 M frames at 64 Hz, the most a trace holds in memory)
         """
     @duration.setter
-    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def initial_offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        [dtheta, dx, dy]
+        robot start pose minus the reference start [Δθ, Δx, Δy] [rad, m, m]; plausible range [-100.0, 100.0] (each of Δθ, Δx, Δy: a start 100 rad or 100 m off the reference is a typo)
         """
     @initial_offset.setter
-    def initial_offset(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+    def initial_offset(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
     @property
     def start(self) -> str:
         """
-        'moving' (with the reference) or 'rest'
+        "moving": the robot starts with the reference's speed; "rest": standing still
         """
     @start.setter
-    def start(self, arg0: str) -> None:
+    def start(self, arg1: str) -> None:
         ...
     @property
     def warmup(self) -> float:
         """
-        [s]
+        time before t = 0 with the compensator in warmup_compensation [s]; plausible range [0.0, 3600.0] (≥ 0; a warm-up beyond an hour is a typo)
         """
     @warmup.setter
-    def warmup(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def warmup(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def warmup_compensation(self) -> bool:
+        """
+        compensator state during the warm-up
+        """
+    @warmup_compensation.setter
+    def warmup_compensation(self, arg1: bool) -> None:
         ...
 class ExperimentParams:
     """
     Everything but the trajectory.
     """
     _fields: typing.ClassVar[tuple] = ('loop', 'robot', 'ground', 'sensor', 'schedule')
-    ground: GroundParams
-    loop: TrackingLoopParams
-    robot: Mtv3Params
-    schedule: ScheduleParams
-    sensor: VisionSensorParams
     def __copy__(self) -> ExperimentParams:
         ...
     def __deepcopy__(self, memo: dict) -> ExperimentParams:
         ...
-    def __init__(self, *, loop: typing.Any = ..., robot: typing.Any = ..., ground: typing.Any = ..., sensor: typing.Any = ..., schedule: typing.Any = ...) -> None:
+    def __init__(self, *, loop: TrackingLoopParams = ..., robot: Mtv3Params = ..., ground: GroundParams = ..., sensor: VisionSensorParams = ..., schedule: ScheduleParams = ...) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    @property
+    def ground(self) -> GroundParams:
+        """
+        the ground
+        """
+    @ground.setter
+    def ground(self, arg1: GroundParams) -> None:
+        ...
+    @property
+    def loop(self) -> TrackingLoopParams:
+        """
+        the tracking loop
+        """
+    @loop.setter
+    def loop(self, arg1: TrackingLoopParams) -> None:
+        ...
+    @property
+    def robot(self) -> Mtv3Params:
+        """
+        the simulated MTv3
+        """
+    @robot.setter
+    def robot(self, arg1: Mtv3Params) -> None:
+        ...
+    @property
+    def schedule(self) -> ScheduleParams:
+        """
+        warm-up, duration and the Table 1 schedule
+        """
+    @schedule.setter
+    def schedule(self, arg1: ScheduleParams) -> None:
+        ...
+    @property
+    def sensor(self) -> VisionSensorParams:
+        """
+        the simulated camera
+        """
+    @sensor.setter
+    def sensor(self, arg1: VisionSensorParams) -> None:
         ...
 class ClosedLoopStep:
     """
@@ -2097,68 +2322,276 @@ class TrajectoryConfig:
     Trajectory type and parameters.
     """
     _fields: typing.ClassVar[tuple] = ('type', 'circle', 'line', 'sinusoid', 'lemniscate')
-    circle: CircleParams
-    lemniscate: LemniscateParams
-    line: LineParams
-    sinusoid: SinusoidParams
-    type: str
     def __copy__(self) -> TrajectoryConfig:
         ...
     def __deepcopy__(self, memo: dict) -> TrajectoryConfig:
         ...
-    def __init__(self, *, type: typing.Any = ..., circle: typing.Any = ..., line: typing.Any = ..., sinusoid: typing.Any = ..., lemniscate: typing.Any = ...) -> None:
+    def __init__(self, *, type: str = ..., circle: CircleParams = ..., line: LineParams = ..., sinusoid: SinusoidParams = ..., lemniscate: LemniscateParams = ...) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    @property
+    def circle(self) -> CircleParams:
+        """
+        parameters of type 'circle'
+        """
+    @circle.setter
+    def circle(self, arg1: CircleParams) -> None:
+        ...
+    @property
+    def lemniscate(self) -> LemniscateParams:
+        """
+        parameters of type 'lemniscate'
+        """
+    @lemniscate.setter
+    def lemniscate(self, arg1: LemniscateParams) -> None:
+        ...
+    @property
+    def line(self) -> LineParams:
+        """
+        parameters of type 'line'
+        """
+    @line.setter
+    def line(self, arg1: LineParams) -> None:
+        ...
+    @property
+    def sinusoid(self) -> SinusoidParams:
+        """
+        parameters of type 'sinusoid'
+        """
+    @sinusoid.setter
+    def sinusoid(self, arg1: SinusoidParams) -> None:
+        ...
+    @property
+    def type(self) -> str:
+        """
+        which trajectory: one of TRAJECTORY_TYPES
+        """
+    @type.setter
+    def type(self, arg1: str) -> None:
         ...
 class LcmConfig:
     """
     LCM URL, channel names and watchdog.
     """
     _fields: typing.ClassVar[tuple] = ('url', 'vision_channel', 'command_channel', 'status_channel', 'station_command_channel', 'wheel_state_channel', 'watchdog_timeout', 'key_file')
-    command_channel: str
-    key_file: str
-    station_command_channel: str
-    status_channel: str
-    url: str
-    vision_channel: str
-    wheel_state_channel: str
     def __copy__(self) -> LcmConfig:
         ...
     def __deepcopy__(self, memo: dict) -> LcmConfig:
         ...
-    def __init__(self, *, url: typing.Any = ..., vision_channel: typing.Any = ..., command_channel: typing.Any = ..., status_channel: typing.Any = ..., station_command_channel: typing.Any = ..., wheel_state_channel: typing.Any = ..., watchdog_timeout: float = ..., key_file: typing.Any = ...) -> None:
+    def __init__(self, *, url: str = ..., vision_channel: str = ..., command_channel: str = ..., status_channel: str = ..., station_command_channel: str = ..., wheel_state_channel: str = ..., watchdog_timeout: float = ..., key_file: str = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
+    def command_channel(self) -> str:
+        """
+        wheel commands, station → robot
+        """
+    @command_channel.setter
+    def command_channel(self, arg1: str) -> None:
+        ...
+    @property
+    def key_file(self) -> str:
+        """
+        authenticated LCM: file of ≥ 32 raw key bytes (HMAC-SHA256 on every message); empty: off
+        """
+    @key_file.setter
+    def key_file(self, arg1: str) -> None:
+        ...
+    @property
+    def station_command_channel(self) -> str:
+        """
+        operator commands START, STOP, COMPENSATION_ON/OFF
+        """
+    @station_command_channel.setter
+    def station_command_channel(self, arg1: str) -> None:
+        ...
+    @property
+    def status_channel(self) -> str:
+        """
+        station telemetry
+        """
+    @status_channel.setter
+    def status_channel(self, arg1: str) -> None:
+        ...
+    @property
+    def url(self) -> str:
+        """
+        LCM URL (ttl=0: traffic never leaves the host)
+        """
+    @url.setter
+    def url(self, arg1: str) -> None:
+        ...
+    @property
+    def vision_channel(self) -> str:
+        """
+        vision frames, camera → station
+        """
+    @vision_channel.setter
+    def vision_channel(self, arg1: str) -> None:
+        ...
+    @property
     def watchdog_timeout(self) -> float:
         """
-        [s]
+        no valid frame for this long: zero command, FAULT [s]; plausible range [0.02, 60.0] (≥ 20 ms: more than a 64 Hz frame period (1e-9 restarts the loop every frame); ≤ 60 s (1e9 switches the watchdog off))
         """
     @watchdog_timeout.setter
-    def watchdog_timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def watchdog_timeout(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_state_channel(self) -> str:
+        """
+        wheel states, robot → station
+        """
+    @wheel_state_channel.setter
+    def wheel_state_channel(self, arg1: str) -> None:
+        ...
+class StationGuardParams:
+    """
+    vfo-station's guards against bad frames.
+    """
+    _fields: typing.ClassVar[tuple] = ('max_utime_step', 'resync_frames', 'workspace_bound', 'theta_bound', 'max_speed', 'max_yaw_rate', 'gate_margin_position', 'gate_margin_theta', 'max_frame_age', 'frame_clock_drift')
+    def __copy__(self) -> StationGuardParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> StationGuardParams:
+        ...
+    def __init__(self, *, max_utime_step: float = ..., resync_frames: int = ..., workspace_bound: float = ..., theta_bound: float = ..., max_speed: float = ..., max_yaw_rate: float = ..., gate_margin_position: float = ..., gate_margin_theta: float = ..., max_frame_age: float = ..., frame_clock_drift: float = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def frame_clock_drift(self) -> float:
+        """
+        rate at which the best utime − now offset is forgotten (a lasting latency step is accepted) [s/s]; plausible range [0.0, 1.0] (the station's own bounds: a rate in s/s)
+        """
+    @frame_clock_drift.setter
+    def frame_clock_drift(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gate_margin_position(self) -> float:
+        """
+        innovation gate: position margin beyond max_speed · Δt [m]; plausible range [0.0, 1e+06] (the station's own bounds)
+        """
+    @gate_margin_position.setter
+    def gate_margin_position(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gate_margin_theta(self) -> float:
+        """
+        innovation gate: heading margin beyond max_yaw_rate · Δt [rad]; plausible range [0.0, 1000.0] (the station's own bounds)
+        """
+    @gate_margin_theta.setter
+    def gate_margin_theta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_frame_age(self) -> float:
+        """
+        a frame this much older than the frame clock predicts at receipt: zero command, FAULT [s]; plausible range [0.001, 3600.0] (the station's own bounds)
+        """
+    @max_frame_age.setter
+    def max_frame_age(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_speed(self) -> float:
+        """
+        innovation gate: largest robot speed [m/s]; plausible range [0.001, 1000.0] (the station's own bounds)
+        """
+    @max_speed.setter
+    def max_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_utime_step(self) -> float:
+        """
+        a frame more than this ahead of the last accepted one is rejected [s]; plausible range [0.001, 3600.0] (the station's own bounds: a frame period … an hour)
+        """
+    @max_utime_step.setter
+    def max_utime_step(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_yaw_rate(self) -> float:
+        """
+        innovation gate: largest robot yaw rate [rad/s]; plausible range [0.001, 10000.0] (the station's own bounds)
+        """
+    @max_yaw_rate.setter
+    def max_yaw_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def resync_frames(self) -> int:
+        """
+        a consistent run of this many rejected frames re-anchors the clock / re-initialises the loop [frames]; plausible range [2.0, 1000.0] (the station's own bounds: a run needs 2 frames; 1000 is 16 s at 64 Hz)
+        """
+    @resync_frames.setter
+    def resync_frames(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def theta_bound(self) -> float:
+        """
+        a heading with |θ| beyond this is rejected [rad]; plausible range [10.0, 1e+09] (the station's own bounds: ≥ 10 rad (the heading is continuous))
+        """
+    @theta_bound.setter
+    def theta_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def workspace_bound(self) -> float:
+        """
+        a pose with |x| or |y| beyond this is rejected [m]; plausible range [0.001, 1e+06] (the station's own bounds)
+        """
+    @workspace_bound.setter
+    def workspace_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ExperimentConfig:
     """
     A whole TOML configuration.
     """
-    _fields: typing.ClassVar[tuple] = ('experiment', 'trajectory', 'lcm', 'seed')
-    experiment: ExperimentParams
-    lcm: LcmConfig
-    trajectory: TrajectoryConfig
+    _fields: typing.ClassVar[tuple] = ('experiment', 'trajectory', 'lcm', 'station', 'seed')
     def __copy__(self) -> ExperimentConfig:
         ...
     def __deepcopy__(self, memo: dict) -> ExperimentConfig:
         ...
-    def __init__(self, *, experiment: typing.Any = ..., trajectory: typing.Any = ..., lcm: typing.Any = ..., seed: int = ...) -> None:
+    def __init__(self, *, experiment: ExperimentParams = ..., trajectory: TrajectoryConfig = ..., lcm: LcmConfig = ..., station: StationGuardParams = ..., seed: int = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
     @property
-    def seed(self) -> int:
+    def experiment(self) -> ExperimentParams:
+        """
+        everything but the trajectory
+        """
+    @experiment.setter
+    def experiment(self, arg1: ExperimentParams) -> None:
         ...
+    @property
+    def lcm(self) -> LcmConfig:
+        """
+        LCM transport
+        """
+    @lcm.setter
+    def lcm(self, arg1: LcmConfig) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        """
+        seed of the vision noise
+        """
     @seed.setter
-    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def seed(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def station(self) -> StationGuardParams:
+        """
+        the station's guards against bad frames
+        """
+    @station.setter
+    def station(self, arg1: StationGuardParams) -> None:
+        ...
+    @property
+    def trajectory(self) -> TrajectoryConfig:
+        """
+        the reference trajectory
+        """
+    @trajectory.setter
+    def trajectory(self, arg1: TrajectoryConfig) -> None:
         ...
 class ConfigKey:
     """
@@ -2300,4 +2733,8 @@ def wrap_angle(angle: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -
     Wraps angles [rad] to (-pi, pi]; works element-wise on arrays.
     """
 AUTH_MAX_AGE_US: int = 30000000
+ESTIMATOR_KINDS: tuple = ('paper', 'observer')
+PAPER_GROUNDS: tuple = ('A', 'B', 'C')
 PI: float = 3.141592653589793
+TRACKER_KINDS: tuple = ('vfo', 'ramsete', 'ltv', 'kanayama', 'dfl')
+TRAJECTORY_TYPES: tuple = ('circle', 'line', 'sinusoid', 'lemniscate')

@@ -22,8 +22,8 @@ def test_paper_toml_equals_builtin_defaults_and_is_the_writers_output():
     assert repr(from_python) == repr(defaults)
     # configs/paper.toml is `vfo config dump` (a header, then the writer's text).
     assert PAPER_TOML.read_text(encoding="utf-8").endswith(config.dumps(defaults))
-    assert from_python.experiment.loop.controller.k1 == 2.0
-    assert from_python.experiment.loop.estimator.delta_omega == 0.45
+    assert from_python.experiment.loop.vfo.k1 == 2.0
+    assert from_python.experiment.loop.paper.delta_omega == 0.45
     assert from_python.experiment.schedule.compensation_on == [(20.0, 40.0), (60.0, 80.0)]
 
 
@@ -179,7 +179,7 @@ def test_programs_refuse_an_implausible_config_in_one_line(tmp_path, program, to
 
 def test_plausibility_ranges_also_check_configs_built_in_code():
     c = config.paper()
-    c.experiment.loop.controller.k1 = 1e308  # a struct field set from Python, not from TOML
+    c.experiment.loop.vfo.k1 = 1e308  # a struct field set from Python, not from TOML
     with pytest.raises(ValueError, match=r"controller\.k1.*plausible range"):
         vfo_py._core.validate_config(c)
 
@@ -205,7 +205,7 @@ def test_set_value_overrides_by_key():
     c = config.paper()
     config.set_value(c, "controller.k1", 4.0)
     config.set_value(c, "ground.preset", "B")
-    assert c.experiment.loop.controller.k1 == 4.0
+    assert c.experiment.loop.vfo.k1 == 4.0
     assert c.experiment.ground.name == "B"
     with pytest.raises(ValueError, match="controller.nope"):
         config.set_value(c, "controller.nope", 1.0)
@@ -221,7 +221,7 @@ def test_switching_the_trajectory_type_by_override():
     config.apply_overrides(c, {"controller.k1": 2.5, "trajectory.type": "lemniscate", "trajectory.size": 0.5})
     assert c.trajectory.type == "lemniscate"
     assert c.trajectory.lemniscate.size == 0.5
-    assert c.experiment.loop.controller.k1 == 2.5
+    assert c.experiment.loop.vfo.k1 == 2.5
     # The experiment runs on the lemniscate: its reference starts at the figure's centre.
     from vfo_py import experiment
 
@@ -273,7 +273,7 @@ def test_every_trajectory_type_round_trips_exactly(kind):
     config.apply_overrides(c, {"trajectory.type": kind, "trajectory.backward": True, "controller.kp": 1.0 / 3.0})
     again = config.loads(config.dumps(c))
     assert repr(again) == repr(c)
-    assert again.experiment.loop.controller.kp == 1.0 / 3.0  # shortest round-trip doubles
+    assert again.experiment.loop.vfo.kp == 1.0 / 3.0  # shortest round-trip doubles
 
 
 def test_key_table_lists_every_field_and_configs_readme_is_generated():
@@ -304,7 +304,7 @@ def test_cli_config_dump_applies_set_and_reports_bad_keys(capsys):
 
     assert cli.main(["config", "dump", "--set", "trajectory.type=lemniscate", "--set", "controller.k1=3"]) == 0
     dumped = config.loads(capsys.readouterr().out)
-    assert (dumped.trajectory.type, dumped.experiment.loop.controller.k1) == ("lemniscate", 3.0)
+    assert (dumped.trajectory.type, dumped.experiment.loop.vfo.k1) == ("lemniscate", 3.0)
     assert cli.main(["config", "dump", "--set", "controller.k3=1"]) == 2
     assert "controller.k3" in capsys.readouterr().err
 
@@ -349,7 +349,7 @@ def test_a_wrong_type_names_the_field(name, field, bad):
 
 def test_composite_structs_validate_their_members():
     with pytest.raises(ValueError, match="k1"):
-        vfo_py._core.TrackingLoopParams(controller=_bad_vfo())
+        vfo_py._core.TrackingLoopParams(vfo=_bad_vfo())
     with pytest.raises(ValueError, match="delta_x"):
         vfo_py._core.ExperimentParams(loop=_bad_loop())
     with pytest.raises(ValueError, match="delta_x"):
@@ -366,7 +366,7 @@ def _bad_vfo():
 
 def _bad_loop():
     loop = vfo_py._core.TrackingLoopParams()
-    loop.estimator.delta_x = 1.5
+    loop.paper.delta_x = 1.5
     return loop
 
 

@@ -53,7 +53,7 @@ def test_station_refuses_bad_channel_and_guard_in_the_toml(tmp_path: Path) -> No
     cfg.write_text('[lcm]\nvision_channel = "["\n', encoding="utf-8")
     _assert_refused(_run("vfo-station", ["--config", str(cfg)], tmp_path), "vision_channel")
     cfg.write_text("[station]\nresync_frames = 1\n", encoding="utf-8")
-    _assert_refused(_run("vfo-station", ["--config", str(cfg)], tmp_path), "resync_frames", "got 1")
+    _assert_refused(_run("vfo-station", ["--config", str(cfg)], tmp_path), "station.resync_frames", "1 is outside the plausible range [2.0, 1000.0]")
     assert [p.name for p in tmp_path.iterdir()] == ["bad.toml"]
 
 

@@ -96,7 +96,7 @@ def test_reference_defaults_are_the_cpp_structs():
     p, c = _core.TrackingLoopParams(), _core.CircleParams()
     assert nl.LoopParams.defaults() == nl.LoopParams.from_core(p)
     assert nl.LoopParams.defaults().theta_noise == nl.AxisNoise(**{k: getattr(p.filter.theta, k) for k in p.filter.theta._fields})
-    assert (nl.LoopParams.defaults().k1, nl.LoopParams.defaults().omega_max) == (p.controller.k1, p.wheels.omega_max)
+    assert (nl.LoopParams.defaults().k1, nl.LoopParams.defaults().omega_max) == (p.vfo.k1, p.wheels.omega_max)
     assert nl.Circle.defaults() == nl.Circle(**{k: getattr(c, k) for k in c._fields})
     loop = nl.NumpyTrackingLoop()
     assert (loop.p, loop.circle) == (nl.LoopParams.defaults(), nl.Circle.defaults())

@@ -101,7 +101,7 @@ def test_fragment_parses_and_applying_it_gives_the_tuned_values(fresh_trace, tra
     cfg = config_io.loads(fresh_trace.meta["config"])
     config_io.apply_overrides_text(cfg, result.fragment)
     for c in (parsed, cfg):
-        f, est = c.experiment.loop.filter, c.experiment.loop.estimator
+        f, est = c.experiment.loop.filter, c.experiment.loop.paper
         assert f.position.sigma_y == result.noise.position.sigma_y
         assert f.theta.sigma_y == result.noise.theta.sigma_y
         assert f.position.sigma_a == result.noise.position.sigma_a

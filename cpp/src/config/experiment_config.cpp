@@ -10,6 +10,8 @@
 
 #include <toml++/toml.h>
 
+#include "toml_nesting.hpp"
+#include "toml_values.hpp"
 #include "vfo/config/config_fields.hpp"
 #include "vfo/config/range_check.hpp"
 #include "vfo/control/vfo_controller.hpp"
@@ -23,9 +25,11 @@ using config_fields::RangeChecker;
 using config_fields::check_range;
 using config_fields::range_text;
 
-[[noreturn]] void bad_key(const std::string& key, const std::string& what) {
-  throw std::invalid_argument("config key '" + key + "': " + what);
-}
+using toml_io::bad_key;
+using toml_io::format_value;
+using toml_io::parse_toml;
+using toml_io::read_value;
+using toml_io::type_name;
 
 std::string join_choices(const std::vector<std::string>& choices) {
   std::string out;
@@ -33,84 +37,6 @@ std::string join_choices(const std::vector<std::string>& choices) {
     out += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
   }
   return out;
-}
-
-// ------------------------------------------------------------------------------ TOML values
-
-
-std::string format_value(double x) { return toml_float(x); }
-std::string format_value(int x) { return std::to_string(x); }
-std::string format_value(std::uint64_t x) { return std::to_string(x); }
-std::string format_value(bool x) { return x ? "true" : "false"; }
-std::string format_value(const std::string& x) { return toml_quote(x); }
-std::string format_value(const Eigen::Vector3d& x) {
-  return "[" + toml_float(x[0]) + ", " + toml_float(x[1]) + ", " + toml_float(x[2]) + "]";
-}
-std::string format_value(const std::vector<std::pair<double, double>>& x) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    out += (i ? ", [" : "[") + toml_float(x[i].first) + ", " + toml_float(x[i].second) + "]";
-  }
-  return out + "]";
-}
-
-const char* type_name(double) { return "float"; }
-const char* type_name(int) { return "integer"; }
-const char* type_name(std::uint64_t) { return "integer"; }
-const char* type_name(bool) { return "boolean"; }
-const char* type_name(const std::string&) { return "string"; }
-const char* type_name(const Eigen::Vector3d&) { return "array of 3 floats"; }
-const char* type_name(const std::vector<std::pair<double, double>>&) {
-  return "array of [start, end]";
-}
-
-void read_value(const toml::node& n, double& out, const std::string& key) {
-  if (!(n.is_floating_point() || n.is_integer())) bad_key(key, "expected a number");
-  out = *n.value<double>();
-}
-void read_value(const toml::node& n, int& out, const std::string& key) {
-  if (!n.is_integer()) bad_key(key, "expected an integer");
-  const std::int64_t v = *n.value<std::int64_t>();
-  if (v < -1000000000 || v > 1000000000) bad_key(key, "integer out of range");
-  out = static_cast<int>(v);
-}
-void read_value(const toml::node& n, std::uint64_t& out, const std::string& key) {
-  if (!n.is_integer() || *n.value<std::int64_t>() < 0) bad_key(key, "expected a non-negative integer");
-  out = static_cast<std::uint64_t>(*n.value<std::int64_t>());
-}
-void read_value(const toml::node& n, bool& out, const std::string& key) {
-  if (!n.is_boolean()) bad_key(key, "expected true or false");
-  out = *n.value<bool>();
-}
-void read_value(const toml::node& n, std::string& out, const std::string& key) {
-  if (!n.is_string()) bad_key(key, "expected a string");
-  out = *n.value<std::string>();
-}
-bool is_number(const toml::node& n) { return n.is_floating_point() || n.is_integer(); }
-
-void read_value(const toml::node& n, Eigen::Vector3d& out, const std::string& key) {
-  const toml::array* a = n.as_array();
-  if (!a || a->size() != 3) bad_key(key, "expected an array of 3 numbers");
-  Eigen::Vector3d v;
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (!is_number((*a)[i])) bad_key(key, "expected an array of 3 numbers");
-    v[static_cast<Eigen::Index>(i)] = *(*a)[i].value<double>();
-  }
-  out = v;
-}
-void read_value(const toml::node& n, std::vector<std::pair<double, double>>& out,
-                const std::string& key) {
-  const toml::array* a = n.as_array();
-  if (!a) bad_key(key, "expected an array of [start, end] pairs");
-  std::vector<std::pair<double, double>> v;
-  for (const toml::node& item : *a) {
-    const toml::array* pair = item.as_array();
-    if (!pair || pair->size() != 2 || !is_number((*pair)[0]) || !is_number((*pair)[1])) {
-      bad_key(key, "expected an array of [start, end] pairs");
-    }
-    v.emplace_back(*(*pair)[0].value<double>(), *(*pair)[1].value<double>());
-  }
-  out = std::move(v);
 }
 
 // The base preset of a ground name ("C+overrides" -> "C"); "" for a ground built by hand.
@@ -307,124 +233,7 @@ std::vector<std::string> ground_values(GroundParams g) {
   return collector.values;
 }
 
-// The deepest table/array nesting a configuration may have. Ours is 2 deep; toml++ builds
-// nested tables from dotted keys and headers without a limit and frees them recursively, so a
-// text nested thousands deep (a fuzzer's, issue 12) would overflow the stack: rejected first.
-constexpr int kMaxTomlNesting = 64;
-
-// An upper bound on the nesting depth of a TOML text without parsing it: open brackets/braces
-// of values plus the dots of the keys in scope (table header and dotted keys at each level),
-// outside strings and comments. Stops counting as soon as the bound exceeds `limit`.
-int toml_nesting_bound(const std::string& text, int limit) {
-  struct Level {
-    char bracket;
-    int dots_before;  // key dots in scope when the level opened
-  };
-  std::vector<Level> stack;
-  int header_dots = 0;  // dots of the current [table] header
-  int key_dots = 0;     // dots of the key being read at the current level
-  bool in_key = true;   // reading a key (line start, after '{' or ',' in an inline table)
-  bool in_header = false;
-  int deepest = 0;
-  const std::size_t n = text.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const char c = text[i];
-    if (c == '#') {
-      while (i + 1 < n && text[i + 1] != '\n') ++i;
-      continue;
-    }
-    if (c == '"' || c == '\'') {
-      const bool triple = i + 2 < n && text[i + 1] == c && text[i + 2] == c;
-      i += triple ? 3 : 1;
-      for (; i < n; ++i) {
-        if (c == '"' && text[i] == '\\') {
-          ++i;
-        } else if (text[i] == c && (!triple || (i + 2 < n && text[i + 1] == c && text[i + 2] == c))) {
-          if (triple) i += 2;
-          break;
-        } else if (!triple && text[i] == '\n') {
-          break;  // unterminated: the parser reports it
-        }
-      }
-      continue;
-    }
-    const int outer = stack.empty() ? header_dots : stack.back().dots_before;
-    if (c == '\n' && stack.empty()) {
-      in_key = true;
-      in_header = false;
-      key_dots = 0;
-    } else if (in_key || in_header) {
-      if (c == '.') {
-        ++key_dots;
-        if (in_header) ++header_dots;
-      } else if (c == '=' && !in_header) {
-        in_key = false;
-      } else if (c == '[' && stack.empty() && !in_header) {
-        in_header = true;
-        in_key = false;
-        header_dots = 0;
-        key_dots = 0;
-      } else if (c == '}' && !stack.empty()) {
-        stack.pop_back();
-        in_key = false;
-      }
-    } else if (c == '[' || c == '{') {
-      stack.push_back({c, outer + key_dots});
-      in_key = c == '{';
-      key_dots = 0;
-    } else if ((c == ']' || c == '}') && !stack.empty()) {
-      stack.pop_back();
-    } else if (c == ',' && !stack.empty() && stack.back().bracket == '{') {
-      in_key = true;
-      key_dots = 0;
-    }
-    const int depth = static_cast<int>(stack.size()) + outer + key_dots + 1;
-    if (depth > deepest) deepest = depth;
-    if (deepest > limit) return deepest;
-  }
-  return deepest;
-}
-
-toml::table parse_toml(const std::string& text) {
-  if (toml_nesting_bound(text, kMaxTomlNesting) > kMaxTomlNesting) {
-    throw std::invalid_argument("TOML nesting deeper than " + std::to_string(kMaxTomlNesting) +
-                                " levels (kMaxTomlNesting): not a vfo configuration");
-  }
-  try {
-    return toml::parse(text);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "TOML parse error at line " << e.source().begin.line << ": " << e.description();
-    throw std::invalid_argument(os.str());
-  }
-}
-
 }  // namespace
-
-std::string toml_float(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  std::string out(buf, r.ptr);
-  if (out.find_first_of(".eni") == std::string::npos) out += ".0";
-  return out;
-}
-
-std::string toml_quote(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char esc[8];
-      std::snprintf(esc, sizeof esc, "\\u%04x", static_cast<unsigned>(c));
-      out += esc;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 ExperimentConfig default_experiment_config() { return ExperimentConfig{}; }
 
@@ -488,46 +297,24 @@ std::vector<ConfigKey> config_keys() {
   return lister.keys;
 }
 
-std::string config_keys_markdown() {
-  const auto escape = [](const std::string& text) {
-    std::string out;
-    for (const char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    return out;
-  };
-  std::ostringstream os;
-  os << "# Configuration keys\n\n"
-        "<!-- Generated by `vfo config keys --markdown` from cpp/src/config/config_fields.hpp; "
-        "do not edit. -->\n\n"
-        "One TOML file describes a whole experiment or station run (`configs/paper.toml` holds the "
-        "paper's values). Every key is optional and defaults to the value below; an unknown key "
-        "or a value of the wrong type is rejected with an error naming the key, and a value out "
-        "of range by the component that uses it. `vfo run --set KEY=VALUE` and "
-        "`vfo_py.experiment.run(overrides={KEY: VALUE})` take the same keys. The `[trajectory]` "
-        "keys depend on `type`; the `[ground]` defaults are those of the preset (A below).\n\n"
-        "Every numeric key but the seeds also has a plausibility range (for an array: each "
-        "element), wide enough for every preset and sensible robot, narrow enough to catch a typo "
-        "or a unit mistake that the component's own check (> 0, finite) would let through "
-        "(`k1 = 1e308`, `rate = 1e9`, `watchdog_timeout = 1e9`); a value outside it is rejected "
-        "with an error naming the key, the value and the range.\n\n"
-        "| key | type | default | unit | range | meaning | why this range |\n"
-        "|---|---|---|---|---|---|---|\n";
-  for (const ConfigKey& k : config_keys()) {
-    std::string meaning = k.meaning;
-    if (!k.applies_to.empty()) meaning += " (" + k.applies_to + ")";
-    os << "| `" << k.key << "` | " << k.type << " | `" << k.default_value << "` | " << escape(k.unit)
-       << " | " << (k.range.empty() ? "" : "`" + k.range + "`") << " | " << escape(meaning) << " | "
-       << escape(k.range_why) << " |\n";
+std::string read_config_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot read config file '" + path + "'");
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw std::invalid_argument("cannot read config file '" + path + "'");
+  if (static_cast<std::size_t>(in.gcount()) > kMaxConfigBytes) {
+    throw std::invalid_argument("config file '" + path + "' is larger than " + std::to_string(kMaxConfigBytes) +
+                                " bytes (1 MiB): not a vfo configuration");
   }
-  return os.str();
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
 }
 
 ExperimentConfig load_experiment_config_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read config file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_config_text(path);
   try {
-    return parse_experiment_config(text.str());
+    return parse_experiment_config(text);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(path + ": " + e.what());
   }
@@ -535,15 +322,14 @@ ExperimentConfig load_experiment_config_file(const std::string& path) {
 
 void validate(const StationGuardParams& p) { check_plausible(p, "StationGuardParams"); }
 
-
 void validate(const ExperimentConfig& config) {
   const ExperimentParams& p = config.experiment;
   make_trajectory(config.trajectory);
   TrackingLoop(make_trajectory(config.trajectory), p.loop);
-  Mtv3Plant(p.robot, p.ground);
-  VisionSensor{p.sensor};
+  validate(p.robot);
+  validate(p.ground);
+  validate(p.sensor);
   require_positive("LcmConfig.watchdog_timeout", config.lcm.watchdog_timeout);
-  validate(config.station);
   validate_schedule(p.schedule);
   RangeChecker checker;
   ExperimentConfig c = config;  // the walk takes mutable fields; the checker only reads them

@@ -1,5 +1,6 @@
 #include "vfo/loop/tracking_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,15 +10,31 @@ namespace {
 // What the controller is fed while the compensator is OFF: the nominal law.
 const SkidSlip kNoSlip{};
 
+// "'a', 'b' or 'c'" of a kind list, for the messages.
+template <std::size_t N>
+std::string one_of(const std::array<const char*, N>& kinds) {
+  std::string out;
+  for (std::size_t i = 0; i < N; ++i) {
+    out += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + "'" + kinds[i] + "'";
+  }
+  return out;
+}
+
+template <std::size_t N>
+bool is_one_of(const std::string& kind, const std::array<const char*, N>& kinds) {
+  return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+}
+
+// The law of `controller_kind`, built from the member of the same name.
 Tracker::Law make_law(const TrackingLoopParams& p) {
   const std::string& kind = p.controller_kind;
-  if (kind == "vfo") return VfoController(p.controller);
+  if (kind == "vfo") return VfoController(p.vfo);
   if (kind == "ramsete") return RamseteController(p.ramsete);
   if (kind == "ltv") return LtvUnicycleController(p.ltv);
   if (kind == "kanayama") return KanayamaController(p.kanayama);
   if (kind == "dfl") return DflController(p.dfl);
-  throw std::invalid_argument(
-      "TrackingLoopParams.controller_kind must be 'vfo', 'ramsete', 'ltv', 'kanayama' or 'dfl', got '" + kind + "'");
+  throw std::invalid_argument("TrackingLoopParams.controller_kind must be " + one_of(kTrackerKinds) + ", got '" +
+                              kind + "'");
 }
 
 }  // namespace
@@ -27,7 +44,7 @@ TrackingLoop::TrackingLoop(std::shared_ptr<const Trajectory> trajectory,
     : trajectory_(std::move(trajectory)),
       params_(params),
       filter_(params.filter),
-      estimator_(params.estimator),
+      estimator_(params.paper),
       observer_(params.observer, params.filter),
       use_observer_(params.estimator_kind == "observer"),
       tracker_(make_law(params)),
@@ -38,8 +55,8 @@ TrackingLoop::TrackingLoop(std::shared_ptr<const Trajectory> trajectory,
     throw std::invalid_argument("TrackingLoopParams.vision_latency must be in [0, 1] s, got " +
                                 std::to_string(params.vision_latency));
   }
-  if (params.estimator_kind != "paper" && params.estimator_kind != "observer") {
-    throw std::invalid_argument("TrackingLoopParams.estimator_kind must be 'paper' or 'observer', got '" +
+  if (!is_one_of(params.estimator_kind, kEstimatorKinds)) {
+    throw std::invalid_argument("TrackingLoopParams.estimator_kind must be " + one_of(kEstimatorKinds) + ", got '" +
                                 params.estimator_kind + "'");
   }
 }

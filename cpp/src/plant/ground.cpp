@@ -56,6 +56,8 @@
 
 #include "vfo/plant/ground.hpp"
 
+#include "vfo/util/validate.hpp"
+
 #include <array>
 #include <stdexcept>
 
@@ -109,6 +111,16 @@ GroundParams ground_preset(const std::string& name) {
   }
   throw std::invalid_argument("ground_preset: unknown ground name '" + name + "' (expected " +
                               expected + ")");
+}
+
+void validate(const GroundParams& g) {
+  require_positive("GroundParams.mu", g.mu);
+  require_positive("GroundParams.creep_longitudinal", g.creep_longitudinal);
+  require_positive("GroundParams.creep_lateral", g.creep_lateral);
+  require_non_negative("GroundParams.support_mu", g.support_mu);
+  require_positive("GroundParams.support_creep", g.support_creep);
+  require_in_range("GroundParams.mu_variation", g.mu_variation, 0.0, 1.0);
+  require_positive("GroundParams.patch_size", g.patch_size);
 }
 
 }  // namespace vfo

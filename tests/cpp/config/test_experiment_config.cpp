@@ -23,8 +23,8 @@ std::string error_of(const std::string& text) {
 
 TEST(ExperimentConfig, EmptyTextGivesThePapersDefaults) {
   const ExperimentConfig c = parse_experiment_config("");
-  EXPECT_EQ(c.experiment.loop.controller.k1, 2.0);
-  EXPECT_EQ(c.experiment.loop.estimator.delta_omega, 0.45);
+  EXPECT_EQ(c.experiment.loop.vfo.k1, 2.0);
+  EXPECT_EQ(c.experiment.loop.paper.delta_omega, 0.45);
   EXPECT_EQ(c.trajectory.type, "circle");
   EXPECT_EQ(c.experiment.ground.name, "A");
   EXPECT_EQ(c.experiment.schedule.start, "moving");
@@ -51,8 +51,8 @@ TEST(ExperimentConfig, OverridesSwitchTheTrajectoryTypeAndKeepTheRest) {
   apply_overrides(c, "controller.k1 = 2.5\ntrajectory.type = \"lemniscate\"\ntrajectory.size = 0.5\n");
   EXPECT_EQ(c.trajectory.type, "lemniscate");
   EXPECT_EQ(c.trajectory.lemniscate.size, 0.5);
-  EXPECT_EQ(c.experiment.loop.controller.k1, 2.5);
-  EXPECT_EQ(c.experiment.loop.controller.kp, 1.0);
+  EXPECT_EQ(c.experiment.loop.vfo.k1, 2.5);
+  EXPECT_EQ(c.experiment.loop.vfo.kp, 1.0);
   EXPECT_EQ(make_trajectory(c.trajectory)->describe().find("emniscate") != std::string::npos, true);
 }
 
@@ -103,7 +103,7 @@ lcm.vision_channel = "CAM \"1\""
   const std::string text = to_toml(c);
   const ExperimentConfig again = parse_experiment_config(text);
   EXPECT_EQ(to_toml(again), text);
-  EXPECT_EQ(again.experiment.loop.controller.kp, 1.0 / 3.0);
+  EXPECT_EQ(again.experiment.loop.vfo.kp, 1.0 / 3.0);
   EXPECT_EQ(again.experiment.schedule.initial_offset[2], 0.030000000000000002);
   EXPECT_EQ(again.experiment.ground.field_seed, 12345678901u);
   EXPECT_EQ(again.experiment.sensor.seed, 9u);
@@ -131,7 +131,7 @@ TEST(ExperimentConfig, KeyTableHasEveryKeyOnceWithItsMeaning) {
   for (const ConfigKey& k : keys) EXPECT_NE(md.find("`" + k.key + "`"), std::string::npos) << k.key;
 }
 
-// Issue 12: every numeric key has a plausibility range with its reason, every default and
+// Every numeric key has a plausibility range with its reason, every default and
 // every ground preset lies inside it, and a value outside names the key, the value and the range.
 TEST(ExperimentConfig, EveryNumericKeyHasARangeThatItsDefaultsAndPresetsSatisfy) {
   int ranged = 0;
@@ -187,7 +187,7 @@ TEST(ExperimentConfig, GroundPresetsAreOneTable) {
 }
 
 // A text nested far deeper than any configuration (dotted keys, headers, arrays, inline tables)
-// is rejected by name before toml++ builds (and recursively frees) the nesting (issue 12, fuzzing).
+// is rejected by name before toml++ builds (and recursively frees) the nesting (found by fuzzing).
 TEST(ExperimentConfig, RejectsDeepNestingBeforeParsing) {
   std::string dotted, header = "[", array = "x = ", inline_table = "x = ";
   for (int i = 0; i < 10000; ++i) {

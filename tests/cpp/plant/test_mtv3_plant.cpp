@@ -327,7 +327,7 @@ TEST(GroundPreset, UnknownNameThrowsNamingIt) {
 }
 
 TEST(Mtv3Plant, NonFiniteSetPointIsRefusedCountedAndTheStateStaysFinite) {
-  // Issue 12: set_wheel_command(nan) made the pose NaN for good.
+  // set_wheel_command(nan) once made the pose NaN for good.
   Mtv3Plant plant;
   plant.reset(Eigen::Vector3d::Zero());
   ASSERT_TRUE(plant.set_wheel_command(10.0, 12.0));

@@ -104,7 +104,7 @@ void expect_common(const std::string& ground, const Figures& f) {
 
 // Measured: lateral 0.100 / 0.223 m/s, longitudinal −0.015 m/s, |e_θ| ≤ 0.21 rad,
 // OFF/ON 2.05, max ‖e*‖ 0.035 m.
-TEST(ExperimentCalibration, GroundA) {
+TEST(ExperimentCalibration, GroundASkidsLaterallyAsThePapersFigures) {
   const Figures f = figures_of(trace_of("A"));
   expect_in(f.lateral_mean, {0.08, 0.12}, "lateral mean on A");
   expect_in(f.lateral_peak, {0.17, 0.25}, "lateral peak on A");
@@ -114,7 +114,7 @@ TEST(ExperimentCalibration, GroundA) {
 
 // Measured: lateral 0.114 / 0.228 m/s, longitudinal −0.015 m/s, |e_θ| ≤ 0.21 rad,
 // OFF/ON 2.60, max ‖e*‖ 0.045 m.
-TEST(ExperimentCalibration, GroundB) {
+TEST(ExperimentCalibration, GroundBSkidsLaterallyAsThePapersFigures) {
   const Figures f = figures_of(trace_of("B"));
   expect_in(f.lateral_mean, {0.08, 0.12}, "lateral mean on B");
   expect_in(f.lateral_peak, {0.17, 0.25}, "lateral peak on B");

@@ -54,7 +54,7 @@ TEST(Trajectory, DerivativesMatchFiniteDifferencesAndModel1) {
   }
 }
 
-TEST(CircleTrajectory, PaperValues) {
+TEST(CircleTrajectory, DefaultsAreThePapersCircleAtItsSpeedAndYawRate) {
   const CircleTrajectory circle;  // r = 0.3 m, 0.93 m/s
   const ReferenceSample s = circle.sample(1.0);
   EXPECT_NEAR(s.u1, 3.1, 1e-12);

@@ -110,11 +110,11 @@ class LoopParams:
     def from_core(cls, p: Any) -> "LoopParams":
         """From any object shaped like ``vfo_py._core.TrackingLoopParams`` (attribute access only)."""
         return cls(
-            k1=p.controller.k1, kp=p.controller.kp, epsilon=p.controller.epsilon,
+            k1=p.vfo.k1, kp=p.vfo.kp, epsilon=p.vfo.epsilon,
             theta_noise=AxisNoise.from_core(p.filter.theta), position_noise=AxisNoise.from_core(p.filter.position),
-            delta_omega=p.estimator.delta_omega, delta_x=p.estimator.delta_x, delta_y=p.estimator.delta_y,
-            u2_rate_time_constant=p.estimator.u2_rate_time_constant,
-            align_to_filter_time=bool(p.estimator.align_to_filter_time),
+            delta_omega=p.paper.delta_omega, delta_x=p.paper.delta_x, delta_y=p.paper.delta_y,
+            u2_rate_time_constant=p.paper.u2_rate_time_constant,
+            align_to_filter_time=bool(p.paper.align_to_filter_time),
             wheel_radius=p.wheels.wheel_radius, track_width=p.wheels.track_width, omega_max=p.wheels.omega_max,
             use_filtered_pose=bool(p.use_filtered_pose), compensation=bool(p.compensation),
         )

@@ -27,6 +27,7 @@
 
 #include "vfo/config/experiment_config.hpp"
 #include "vfo/loop/tracking_loop.hpp"
+#include "vfo/plant/vision_sensor_params.hpp"
 #include "vfo/trajectory/trajectory_config.hpp"
 
 namespace vfo::config_fields {
@@ -121,8 +122,8 @@ template <typename V> void visit_loop(V& v, TrackingLoopParams& p) {
 }
 
 template <typename V> void visit(V& v, SkidSlipEstimatorParams& p) {
-  v("delta_omega", p.delta_omega, "-", "cautious coefficient δω ∈ [0, 1] of (32)",
-    closed(0.0, 1.0, "a cautious coefficient of (32)"));
+  v("delta_omega", p.delta_omega, "-", "cautious coefficient δω ∈ [0, 1] of (29)",
+    closed(0.0, 1.0, "a cautious coefficient of (29)"));
   v("delta_x", p.delta_x, "-", "cautious coefficient δx ∈ [0, 1] of (30)",
     closed(0.0, 1.0, "a cautious coefficient of (30)"));
   v("delta_y", p.delta_y, "-", "cautious coefficient δy ∈ [0, 1] of (31)",
@@ -248,7 +249,7 @@ template <typename V> void visit(V& v, VisionSensorParams& p) {
   v("sigma_theta", p.sigma_theta, "rad", "heading noise",
     closed(0.0, 3.15, "≥ 0; a heading noise beyond π measures nothing"));
   v("latency_frames", p.latency_frames, "frames", "delivery delay of each frame after exposure",
-    closed(0.0, 63.0, "the sensor's delay ring holds 63 frames"));
+    closed(0.0, kMaxVisionLatencyFrames, "the simulated camera's delay ring holds 31 frames"));
   v("drop_probability", p.drop_probability, "-", "per frame, probability that a drop burst starts",
     closed(0.0, 1.0, "a probability"));
   v("drop_burst_length", p.drop_burst_length, "frames", "length of each drop burst (≥ 1)",
@@ -388,7 +389,7 @@ template <typename V> void visit_config(V& v, ExperimentConfig& c) {
   v.kind("kind", c.experiment.loop.controller_kind, kTrackerKinds,
          "vfo: the paper's law (10)–(20) | ramsete | ltv: LTV unicycle LQR | kanayama | dfl: dynamic "
          "feedback linearisation");
-  if (v.variant(c.experiment.loop.controller_kind, "vfo")) visit(v, c.experiment.loop.controller);
+  if (v.variant(c.experiment.loop.controller_kind, "vfo")) visit(v, c.experiment.loop.vfo);
   if (v.variant(c.experiment.loop.controller_kind, "ramsete")) visit(v, c.experiment.loop.ramsete);
   if (v.variant(c.experiment.loop.controller_kind, "ltv")) visit(v, c.experiment.loop.ltv);
   if (v.variant(c.experiment.loop.controller_kind, "kanayama")) visit(v, c.experiment.loop.kanayama);
@@ -398,7 +399,7 @@ template <typename V> void visit_config(V& v, ExperimentConfig& c) {
   v.table("estimator", "skid-slip estimator; kind selects the keys that follow");
   v.kind("kind", c.experiment.loop.estimator_kind, kEstimatorKinds,
          "paper: (29)–(33) with cautious δ's | observer: extended-state observer");
-  if (v.variant(c.experiment.loop.estimator_kind, "paper")) visit(v, c.experiment.loop.estimator);
+  if (v.variant(c.experiment.loop.estimator_kind, "paper")) visit(v, c.experiment.loop.paper);
   if (v.variant(c.experiment.loop.estimator_kind, "observer")) visit(v, c.experiment.loop.observer);
   v.table("filter.theta", "Kalman filter of θ (27)–(28)");
   visit(v, c.experiment.loop.filter.theta);
@@ -439,14 +440,14 @@ template <typename V> void visit_members(V& v, PoseFilterParams& p) {
 
 template <typename V> void visit_members(V& v, TrackingLoopParams& p) {
   v.member("controller_kind", p.controller_kind, "the tracking law: one of TRACKER_KINDS");
-  v.member("controller", p.controller, "gains of the VFO law (10)–(20) (controller_kind 'vfo')");
+  v.member("vfo", p.vfo, "gains of the VFO law (10)–(20) (controller_kind 'vfo')");
   v.member("ramsete", p.ramsete, "gains of RAMSETE (controller_kind 'ramsete')");
   v.member("ltv", p.ltv, "tolerances of the LTV unicycle LQR (controller_kind 'ltv')");
   v.member("kanayama", p.kanayama, "gains of Kanayama's law (controller_kind 'kanayama')");
   v.member("dfl", p.dfl, "gains of dynamic feedback linearisation (controller_kind 'dfl')");
   v.member("filter", p.filter, "the three Kalman filters (27)–(28)");
   v.member("estimator_kind", p.estimator_kind, "the skid-slip estimator: one of ESTIMATOR_KINDS");
-  v.member("estimator", p.estimator, "the paper's estimator (29)–(33) (estimator_kind 'paper')");
+  v.member("paper", p.paper, "the paper's estimator (29)–(33) (estimator_kind 'paper')");
   v.member("observer", p.observer, "the extended-state observer (estimator_kind 'observer')");
   v.member("wheels", p.wheels, "the controller's wheel model and command limit");
   visit_loop(v, p);

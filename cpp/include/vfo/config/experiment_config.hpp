@@ -14,61 +14,19 @@
 /// (preset, then overrides), [sensor] (VisionSensorParams), [lcm] (LcmConfig), [station]
 /// (StationGuardParams).
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
 
-#include "vfo/sim/experiment.hpp"
+#include "vfo/lcm/lcm_config.hpp"
+#include "vfo/sim/experiment_params.hpp"
+#include "vfo/config/toml_text.hpp"
 #include "vfo/trajectory/trajectory_config.hpp"
 
 namespace vfo {
-
-/// LCM transport of the station and the simulated robot.
-struct LcmConfig {
-  std::string url = "udpm://239.255.76.67:7667?ttl=0";  ///< ttl=0: never leaves the host
-  std::string vision_channel = "VISION_POSE";
-  std::string command_channel = "MTV3_WHEEL_CMD";
-  std::string status_channel = "VFO_STATUS";
-  std::string station_command_channel = "VFO_COMMAND";
-  std::string wheel_state_channel = "MTV3_WHEEL_STATE";
-  double watchdog_timeout = 0.1;  ///< no valid frame for this long → zero command, FAULT [s]
-  /// Authenticated LCM (vfo/lcm/auth.hpp): a file of ≥ 32 raw key bytes; empty: off.
-  std::string key_file;
-};
-
-/// The station's guards against bad frames (vfo-station, StationCore; issue 12): each frame is
-/// checked against the last accepted one before it reaches the tracking loop. The defaults suit
-/// the MTv3 (r ω_max = 1.6 m/s, 2 r ω_max / b = 48 rad/s) under a 64 Hz camera.
-struct StationGuardParams {
-  /// A frame whose utime is more than this ahead of the last accepted frame is rejected [s].
-  double max_utime_step = 1.0;
-  /// Rejected frames that form a consistent run this long (each a plausible step after the
-  /// previous: 0 < Δutime ≤ max_utime_step, poses within the gate) are taken as the truth: the
-  /// frame clock re-anchors on them or the loop re-initialises from them [frames, ≥ 2].
-  int resync_frames = 5;
-  double workspace_bound = 100.0;  ///< a pose with |x| or |y| beyond this is rejected [m]
-  double theta_bound = 1e6;        ///< a heading with |θ| beyond this is rejected [rad]
-  /// Innovation gate: a pose farther from the last accepted one than max_speed · Δt +
-  /// gate_margin_position (or a heading change beyond max_yaw_rate · Δt + gate_margin_theta),
-  /// Δt the frame time between them, is rejected.
-  double max_speed = 2.0;              ///< [m/s]
-  double max_yaw_rate = 50.0;          ///< [rad/s]
-  double gate_margin_position = 0.1;   ///< [m] (noise and skid beyond the speed bound)
-  double gate_margin_theta = 0.5;      ///< [rad]
-  /// A frame that arrives more than this later than the frame clock predicts for its receive
-  /// time (a backlog after a stall) answers with a zero command, FAULT [s].
-  double max_frame_age = 0.1;
-  /// Rate at which the best (utime − now) offset seen is forgotten [s/s, in [0, 1]]: a lasting
-  /// increase ΔL of the latency is accepted after (ΔL − max_frame_age) / frame_clock_drift, and a
-  /// stall of S lets frames up to max_frame_age + S · frame_clock_drift old through. (A camera or
-  /// simulation slower than real time is never old: the age is also taken from the last frame.)
-  double frame_clock_drift = 0.02;
-};
-
-/// @throws std::invalid_argument naming the field of `p` that is out of range and its value.
-void validate(const StationGuardParams& p);
 
 struct ExperimentConfig {
   ExperimentParams experiment{};
@@ -86,6 +44,11 @@ ExperimentConfig default_experiment_config();
 ExperimentConfig paper_experiment_config();
 /// Parses TOML text. @throws std::invalid_argument naming the offending key (or the parse error).
 ExperimentConfig parse_experiment_config(const std::string& toml_text);
+/// The largest configuration file read [bytes]: a config is a few kB; /dev/zero is not one.
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
+/// The text of a configuration file. @throws std::invalid_argument naming the file when it cannot
+/// be read or is larger than kMaxConfigBytes.
+std::string read_config_text(const std::string& path);
 /// Reads and parses a TOML file. @throws std::invalid_argument (file or key named).
 ExperimentConfig load_experiment_config_file(const std::string& path);
 
@@ -102,10 +65,6 @@ void apply_overrides(ExperimentConfig& config, const std::string& toml_text);
 /// gives back `config` exactly (doubles in shortest round-trip form).
 std::string to_toml(const ExperimentConfig& config);
 
-/// A string as a TOML basic string (quoted, escaped).
-std::string toml_quote(const std::string& s);
-/// A double as a TOML float in the shortest form that reads back to the same bits (inf, nan too).
-std::string toml_float(double x);
 
 /// One configurable key, as the key table lists it.
 struct ConfigKey {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Baseline trajectory trackers for the unicycle, to compare the VFO law with (issue 10). Each is
+/// Baseline trajectory trackers for the unicycle, to compare the VFO law with. Each is
 /// written from its publication; the symbols follow it. All four share the posture error of the
 /// paper's (3), e = q_t − q, and its robot-frame form
 ///   e_x = cos θ (x_t − x) + sin θ (y_t − y),  e_y = −sin θ (x_t − x) + cos θ (y_t − y),

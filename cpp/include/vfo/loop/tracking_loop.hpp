@@ -25,20 +25,22 @@ namespace vfo {
 inline constexpr std::array<const char*, 2> kEstimatorKinds{"paper", "observer"};
 
 struct TrackingLoopParams {
-  /// Which tracker turns the reference, pose and skid estimate into (u1, u2): "vfo", the paper's
-  /// law (`controller`), or a baseline: "ramsete", "ltv", "kanayama", "dfl" (the struct of the same
-  /// name below). The half-step prediction, latency handling and compensation switch apply to all.
+  /// Which tracker turns the reference, pose and skid estimate into (u1, u2), one of
+  /// kTrackerKinds: "vfo", the paper's law, or a baseline "ramsete", "ltv", "kanayama", "dfl"; each
+  /// kind's parameters are the member of the same name. The half-step prediction, latency
+  /// handling and compensation switch apply to all.
   std::string controller_kind = "vfo";
-  VfoParams controller{};
+  VfoParams vfo{};
   RamseteParams ramsete{};
   LtvUnicycleParams ltv{};
   KanayamaParams kanayama{};
   DflParams dfl{};
   PoseFilterParams filter{};
-  /// Which skid-slip estimator feeds the compensation: "paper", (29)–(33) with the cautious δ's
-  /// (`estimator`), or "observer", the extended-state observer (`observer`).
+  /// Which skid-slip estimator feeds the compensation, one of kEstimatorKinds: "paper", (29)–(33)
+  /// with the cautious δ's, or "observer", the extended-state observer; each kind's parameters are
+  /// the member of the same name.
   std::string estimator_kind = "observer";
-  SkidSlipEstimatorParams estimator{};
+  SkidSlipEstimatorParams paper{};
   SkidSlipObserverParams observer{};
   WheelParams wheels{};
   /// Feed the controller the filter's pose estimate instead of the measured pose. Default false:

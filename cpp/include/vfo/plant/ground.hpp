@@ -49,6 +49,10 @@ struct GroundParams {
 /// @throws std::invalid_argument for any other name.
 GroundParams ground_preset(const std::string& name);
 
+/// The checks of the plant and the friction field on a ground.
+/// @throws std::invalid_argument naming the field and value.
+void validate(const GroundParams& g);
+
 /// The grounds of the paper's experiment (section 4), presets of ground_preset().
 inline constexpr std::array<const char*, 3> kPaperGrounds{"A", "B", "C"};
 

@@ -11,18 +11,9 @@
 
 #include <Eigen/Core>
 
-namespace vfo {
+#include "vfo/plant/vision_sensor_params.hpp"
 
-/// Vision-system parameters. Validated by the VisionSensor constructor.
-struct VisionSensorParams {
-  double rate = 64.0;             // [Hz] frame rate f_v of the paper's camera
-  double sigma_position = 0.001;  // [m] per axis; assumed ~1 mm: marker centroiding plus marker-mast calibration error
-  double sigma_theta = 0.005;     // [rad] assumed: heading from the marker triangle, ≈ √2 · 0.2 mm / 0.06 m baseline
-  int latency_frames = 0;         // [frames] 0..kMaxLatencyFrames; 0 = the frame exposed now is delivered now
-  double drop_probability = 0.0;  // [-] per frame, probability that a drop burst starts
-  int drop_burst_length = 1;      // [frames] ≥ 1, length of each drop burst
-  std::uint64_t seed = 1;         // seed of the sensor's own std::mt19937_64
-};
+namespace vfo {
 
 /// One delivered frame.
 struct VisionFrame {
@@ -41,7 +32,8 @@ class VisionSensor {
  public:
   /// Ring-buffer capacity; latency_frames must be < kRingSize.
   static constexpr int kRingSize = 32;
-  static constexpr int kMaxLatencyFrames = kRingSize - 1;
+  static constexpr int kMaxLatencyFrames = kMaxVisionLatencyFrames;
+  static_assert(kMaxLatencyFrames == kRingSize - 1, "the delay ring holds kMaxLatencyFrames frames");
 
   /// @throws std::invalid_argument naming the first invalid field and its value.
   explicit VisionSensor(const VisionSensorParams& params = {});

@@ -13,36 +13,12 @@
 #include <Eigen/Core>
 
 #include "vfo/loop/tracking_loop.hpp"
+#include "vfo/sim/experiment_params.hpp"
 #include "vfo/plant/ground.hpp"
 #include "vfo/plant/mtv3_plant.hpp"
 #include "vfo/plant/vision_sensor.hpp"
 
 namespace vfo {
-
-/// Timing and compensator schedule. Times are measured from the end of the warm-up, so the
-/// recorded trace shares Table 1's time axis (warm-up samples have t < 0).
-struct ScheduleParams {
-  double warmup = 10.0;    ///< warm-up with the compensator in `warmup_compensation` state [s]
-  double duration = 80.0;  ///< recorded time after the warm-up [s]
-  bool warmup_compensation = false;  ///< the paper keeps the compensator OFF for the first 10 s
-  /// Intervals [start, end) with the compensator ON; outside them it is OFF. Table 1 by default.
-  std::vector<std::pair<double, double>> compensation_on{{20.0, 40.0}, {60.0, 80.0}};
-  /// Initial pose of the robot relative to the reference start [Δθ, Δx, Δy] [rad, m, m].
-  Eigen::Vector3d initial_offset = Eigen::Vector3d::Zero();
-  /// How the robot starts: "moving" with the reference's forward speed u2t(0) and yaw rate
-  /// u1t(0) (the paper's runs start on the move), or "rest" (wheels and body still). Every shell
-  /// (run_experiment, vfo-robot-sim) starts the plant through reset_plant_at_start().
-  std::string start = "moving";
-};
-
-/// Everything an experiment needs besides the trajectory.
-struct ExperimentParams {
-  TrackingLoopParams loop{};
-  Mtv3Params robot{};
-  GroundParams ground = ground_preset("A");
-  VisionSensorParams sensor{};
-  ScheduleParams schedule{};
-};
 
 /// The recorded signals, one row per vision frame (vision rate). Matrices are row-major N×k.
 struct ExperimentTrace {
@@ -86,9 +62,6 @@ struct ExperimentTrace {
     f("frame_valid", frame_valid);
   }
 };
-
-/// @throws std::invalid_argument naming the field if the schedule is invalid.
-void validate_schedule(const ScheduleParams& schedule);
 
 /// Puts `plant` at the reference start q_t(0) plus `schedule.initial_offset`, moving with the
 /// reference or at rest as `schedule.start` says. @throws std::invalid_argument on a bad start.
