@@ -76,7 +76,7 @@ def test_cli_writes_csv_and_prints_table(spec_path, tmp_path, capsys):
     from vfo_py import config, experiment, metrics
 
     written = config.load(tmp_path / "summary.configs" / "run_0003.toml")
-    assert written.experiment.loop.controller.k1 == 3.0 and written.seed == 7
+    assert written.experiment.loop.vfo.k1 == 3.0 and written.seed == 7
     again = metrics.on_off(experiment.run(config=written), settle=0.5)
     assert again["rms_on"] == expected["rms_on"]
 
