@@ -1,0 +1,115 @@
+#pragma once
+/// @file
+/// FrameGuard: the station's checks of one vision frame before it may reach the tracking loop —
+/// its utime (frame clock), its age at receipt (backlog) and its pose (workspace and innovation
+/// gate) — giving one verdict per frame. StationGuardParams documents the bounds.
+
+#include <cstdint>
+
+#include "vfo/config/experiment_config.hpp"
+
+namespace vfo {
+
+/// One camera frame as values (the vision_pose_t fields the station uses).
+struct PoseFrame {
+  std::int64_t utime = 0;     ///< exposure time [us]
+  std::int64_t sequence = 0;  ///< the camera's frame counter
+  double theta = 0.0;         ///< [rad]
+  double x = 0.0;             ///< [m]
+  double y = 0.0;             ///< [m]
+  bool valid = false;         ///< false: the camera lost the robot (no pose)
+};
+
+/// What happens to a frame, checked in this order.
+enum class FrameVerdict : std::int8_t {
+  kMalformed,  ///< a valid frame with a non-finite pose, or a negative sequence: ignored
+  kBadTime,    ///< utime not a step in (0, max_utime_step] after the last accepted frame: ignored
+  kBacklog,    ///< arrived more than max_frame_age later than the frame clock predicts: too old
+  kDropped,    ///< flagged invalid by the camera: its time counts, it has no pose
+  kGated,      ///< a pose outside the workspace or the innovation gate: treated as dropped
+  kAccepted,   ///< a pose for the loop
+};
+
+/// The verdict on one frame and what the station needs besides it.
+struct FrameCheck {
+  FrameVerdict verdict = FrameVerdict::kMalformed;
+  /// A run of resync_frames frames with rejected utimes, consistent with each other, ends with
+  /// this one: the clock re-anchored on it (its utime still counts as rejected) and the loop
+  /// must re-initialise at the next accepted pose.
+  bool reanchored = false;
+  /// Accepted as the last of a run of resync_frames gated poses consistent with each other (the
+  /// robot was moved): the loop re-initialises from it.
+  bool pose_resync = false;
+  std::int64_t missed = 0;  ///< frames missing by sequence since the last accepted-time frame
+  double t = 0.0;           ///< [s] the frame's station time (verdicts kDropped, kGated, kAccepted)
+};
+
+/// Frame clock, backlog age and pose gate of the station. Per frame: check(); never throws or
+/// allocates; all utime arithmetic saturates.
+///
+/// Frame clock: a run of resync_frames rejected utimes, each a plausible step after the previous,
+/// re-anchors the clock: the station time continues from the last accepted frame, so one
+/// far-future (or garbage) utime never locks the station out.
+/// Age: a frame is a backlog frame (the kernel queue after a stall) when it arrives more than
+/// max_frame_age later than predicted both from the last accepted frame and from the best
+/// (utime − now) offset seen, which falls behind at frame_clock_drift. A constant `now` (replay)
+/// or the receive times of a run without stalls never trip it.
+class FrameGuard {
+ public:
+  /// @throws std::invalid_argument naming a field of `params` out of range.
+  explicit FrameGuard(const StationGuardParams& params);
+
+  /// The verdict on `frame` received at monotonic time `now` [s] (the only use of `now`: the
+  /// age check). Frames up to kBacklog update the clock; kAccepted moves the gate's centre.
+  FrameCheck check(const PoseFrame& frame, double now) noexcept;
+
+  /// The utime [us] the frame clock gives monotonic time `now` [s] (0 before the first frame).
+  std::int64_t utime_at(double now) const noexcept;
+
+  const StationGuardParams& params() const noexcept { return params_; }
+
+ private:
+  /// Rejected frames that may turn out to be the truth.
+  struct FrameRun {
+    int length = 0;
+    std::int64_t first_utime = 0;  // [us]
+    std::int64_t utime = 0;        // [us] the run's last frame
+    bool has_pose = false;
+    std::int64_t pose_utime = 0;   // [us]
+    double theta = 0.0, x = 0.0, y = 0.0;  // [rad, m, m] the run's last valid pose
+  };
+
+  bool plausible_step(std::int64_t step_us) const noexcept;
+  bool in_workspace(const PoseFrame& frame) const noexcept;
+  bool within_gate(double theta, double x, double y, std::int64_t utime,
+                   const PoseFrame& frame) const noexcept;
+  int extend(FrameRun& run, const PoseFrame& frame) const noexcept;
+  void reanchor(const PoseFrame& frame, std::int64_t step_us) noexcept;
+  bool is_backlog(std::int64_t utime, double now) const noexcept;
+  void update_clock_mapping(std::int64_t utime, double now) noexcept;
+  FrameVerdict check_pose(const PoseFrame& frame, bool& resync) noexcept;
+
+  StationGuardParams params_;
+  std::int64_t max_step_us_;       // [us] max_utime_step
+  // The frame clock: t = (utime − base) / 1e6.
+  bool have_frame_ = false;        // any frame with a valid utime seen
+  std::int64_t utime_base_ = 0;    // [us]
+  std::int64_t last_utime_ = 0;    // [us] last accepted-time frame
+  std::int64_t last_sequence_ = -1;
+  double last_frame_now_ = 0.0;    // [s] monotonic receive time of the last accepted-time frame
+  FrameRun time_run_{};            // frames rejected for their utime
+  // The pose gate's centre: the last accepted pose.
+  bool have_pose_ = false;
+  std::int64_t pose_utime_ = 0;    // [us]
+  double pose_theta_ = 0.0, pose_x_ = 0.0, pose_y_ = 0.0;  // [rad, m, m]
+  FrameRun pose_run_{};            // valid frames rejected by the innovation gate
+  // utime ↔ monotonic mapping: offset = (utime − map_utime0) / 1e6 − (now − map_now0) [s].
+  bool have_mapping_ = false;
+  std::int64_t map_utime0_ = 0;    // [us]
+  double map_now0_ = 0.0;          // [s]
+  double last_offset_ = 0.0;       // [s] of the last accepted frame
+  double best_offset_ = 0.0;       // [s] largest offset, falling behind at frame_clock_drift
+  double best_now_ = 0.0;          // [s] when best_offset_ was last updated
+};
+
+}  // namespace vfo
