@@ -189,4 +189,17 @@ AuthResult LcmVerifier::verify(const char* channel, const void* data, int size, 
   return count(AuthResult::kOk);
 }
 
+bool verify_and_unwrap(LcmVerifier* verifier, const char* channel, const void*& data,
+                       int& size) noexcept {
+  if (verifier == nullptr) return true;
+  const std::uint8_t* payload = nullptr;
+  int payload_size = 0;
+  const AuthResult r = verifier->verify(channel, data, size, static_cast<std::uint64_t>(realtime_utime()),
+                                        payload, payload_size);
+  if (r != AuthResult::kOk) return false;
+  data = payload;
+  size = payload_size;
+  return true;
+}
+
 }  // namespace vfo

@@ -73,16 +73,9 @@ StationDriver::~StationDriver() {
 }
 
 bool StationDriver::accept(const char* channel, const void*& data, int& size) noexcept {
-  if (!verifier_) return true;
-  const std::uint8_t* payload = nullptr;
-  int payload_size = 0;
-  const AuthResult r = verifier_->verify(channel, data, size, static_cast<std::uint64_t>(realtime_utime()), payload,
-                                           payload_size);
-  core_.set_auth_counters(verifier_->counters());
-  if (r != AuthResult::kOk) return false;
-  data = payload;
-  size = payload_size;
-  return true;
+  const bool ok = verify_and_unwrap(verifier_ ? &*verifier_ : nullptr, channel, data, size);
+  if (verifier_) core_.set_auth_counters(verifier_->counters());
+  return ok;
 }
 
 void StationDriver::on_vision(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Authenticated LCM (issue 12; optional, off unless [lcm] key_file is set): every vfo message is
+/// Authenticated LCM (optional, off unless [lcm] key_file is set): every vfo message is
 /// wrapped in an envelope that carries a key id, a per-sender counter and an HMAC-SHA256 tag, so
 /// that a receiver holding the same key rejects unauthenticated, wrongly keyed, altered and
 /// replayed messages before decoding them. The message types are unchanged: the envelope wraps
@@ -150,6 +150,13 @@ class LcmVerifier {
   std::uint64_t calls_ = 0;
   AuthCounters counters_{};
 };
+
+/// A receiver's one check of a message: with authenticated LCM off (`verifier` null) it passes as
+/// it is; else it is verified at the receiver's wall-clock time (realtime_utime()) and, when
+/// accepted, `data` and `size` become the LCM message inside the envelope. Returns false for a
+/// rejected message (the verifier counts why). Never allocates.
+bool verify_and_unwrap(LcmVerifier* verifier, const char* channel, const void*& data,
+                       int& size) noexcept;
 
 /// Encodes `msg` into `buffer` for `channel`: its plain LCM bytes when `signer` is null (the
 /// bytes of an unauthenticated run, unchanged), else inside the envelope. Returns the number of
