@@ -1,4 +1,4 @@
-# Fuzz targets (issue 12). Each target is one LLVMFuzzerTestOneInput source:
+# Fuzz targets. Each target is one LLVMFuzzerTestOneInput source:
 #   VFO_BUILD_FUZZERS=ON (clang): libFuzzer programs fuzz_<name> (-fsanitize=fuzzer plus vfo::sanitize's
 #     ASan + UBSan), run by `make fuzz` and the short smoke in `make test`;
 #   VFO_BUILD_TESTS=ON (any compiler): fuzz_<name>_replay runs the target on the regression inputs
@@ -24,4 +24,4 @@ foreach(name IN LISTS VFO_FUZZ_TARGETS)
 endforeach()
 
 add_executable(fuzz_write_seeds write_seeds.cpp)
-target_link_libraries(fuzz_write_seeds PRIVATE vfo::lcm_driver vfo::warnings)
+target_link_libraries(fuzz_write_seeds PRIVATE vfo::test_support vfo::warnings)

@@ -1,6 +1,6 @@
 // libFuzzer target: bytes → a sequence of messages for StationCore::handle_vision and
 // handle_station_command at increasing `now`, with the station's promises checked after every call:
-// a published command is finite and the status error is finite (issue 12).
+// a published command is finite and the status error is finite.
 //
 // Input framing, repeated until the bytes run out:
 //   byte 0: bits 0-1 kind (0 raw vision bytes, 1 raw station command bytes, 2 vision body after

@@ -2,7 +2,7 @@
 // and the station fuzzer's framing (station_fuzzer.cpp): a clean circle run, START/STOP and
 // COMPENSATION commands in it, a dropped frame and a utime jump. Run once; the files are committed.
 // It also writes the station's regression inputs (fuzz/regressions/station/), the frames that
-// crashed or poisoned the station before the guards of issue 12.
+// crashed or poisoned the station before its frame guard.
 //   write_seeds <dir of fuzz/corpus/station> <dir of fuzz/regressions/station>
 
 #include <cstdint>
@@ -11,40 +11,25 @@
 #include <string>
 #include <vector>
 
-#include "vfo/trajectory/trajectory.hpp"
+#include "lcm_fixtures.hpp"
 #include "vfo_lcm/station_command_t.hpp"
 #include "vfo_lcm/vision_pose_t.hpp"
 
 namespace {
 
-constexpr std::int64_t kBase = 1700000000000000;  // [us]
-constexpr std::int64_t kPeriodUs = 15625;         // 64 Hz
+using vfo::test::circle_frame;
 
 template <typename T>
 void append(std::vector<std::uint8_t>& out, const T& message, int kind, int step_ms) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  const std::vector<std::uint8_t> bytes = vfo::test::encode(message);
   out.push_back(static_cast<std::uint8_t>(kind | (step_ms << 2)));
   out.push_back(static_cast<std::uint8_t>(bytes.size()));
   out.insert(out.end(), bytes.begin(), bytes.end());
 }
 
-vfo_lcm::vision_pose_t frame(std::int64_t k, bool valid = true) {
-  const vfo::ReferenceSample r = vfo::CircleTrajectory().sample(static_cast<double>(k) * 0.015625);
-  vfo_lcm::vision_pose_t f{};
-  f.utime = kBase + k * kPeriodUs;
-  f.sequence = k;
-  f.theta = r.theta;
-  f.x = r.x;
-  f.y = r.y;
-  f.valid = valid ? 1 : 0;
-  f.quality = 1.0f;
-  return f;
-}
-
 vfo_lcm::station_command_t command(std::int8_t c) {
   vfo_lcm::station_command_t m{};
-  m.utime = kBase;
+  m.utime = vfo::test::kBaseUtime;
   m.command = c;
   return m;
 }
@@ -64,16 +49,16 @@ int main(int argc, char** argv) {
   }
   const std::string dir = argv[1];
   std::vector<std::uint8_t> run, commands, faults;
-  for (int k = 0; k < 32; ++k) append(run, frame(k), 0, 16);
+  for (int k = 0; k < 32; ++k) append(run, circle_frame(k), 0, 16);
   for (int k = 0; k < 16; ++k) {
     if (k == 4) append(commands, command(vfo_lcm::station_command_t::STOP), 1, 1);
     if (k == 8) append(commands, command(vfo_lcm::station_command_t::START), 1, 1);
     if (k == 10) append(commands, command(vfo_lcm::station_command_t::COMPENSATION_OFF), 1, 1);
     if (k == 12) append(commands, command(vfo_lcm::station_command_t::COMPENSATION_ON), 1, 1);
-    append(commands, frame(k), 0, 16);
+    append(commands, circle_frame(k), 0, 16);
   }
   for (int k = 0; k < 16; ++k) {
-    vfo_lcm::vision_pose_t f = frame(k, k != 5);
+    vfo_lcm::vision_pose_t f = circle_frame(k, k != 5);
     if (k == 9) f.utime += 3600LL * 1000000;  // a far-future frame
     append(faults, f, 0, k == 12 ? 63 : 16);
   }
@@ -84,19 +69,19 @@ int main(int argc, char** argv) {
   const std::string reg = argv[2];
   // First frame θ = 0, x = −8.19e306: the error and the law overflowed to Inf/NaN.
   std::vector<std::uint8_t> huge;
-  vfo_lcm::vision_pose_t f0 = frame(0);
+  vfo_lcm::vision_pose_t f0 = circle_frame(0);
   f0.theta = 0.0;
   f0.x = -8.19e306;
   append(huge, f0, 0, 16);
-  for (int k = 1; k < 8; ++k) append(huge, frame(k), 0, 16);
+  for (int k = 1; k < 8; ++k) append(huge, circle_frame(k), 0, 16);
   write(reg + "/first_frame_huge_x", huge);
   // A far-future utime after a good start: it must not lock the station out.
   std::vector<std::uint8_t> future;
-  for (int k = 0; k < 8; ++k) append(future, frame(k), 0, 16);
-  vfo_lcm::vision_pose_t ff = frame(8);
+  for (int k = 0; k < 8; ++k) append(future, circle_frame(k), 0, 16);
+  vfo_lcm::vision_pose_t ff = circle_frame(8);
   ff.utime = INT64_MAX - 1;
   append(future, ff, 0, 16);
-  for (int k = 9; k < 24; ++k) append(future, frame(k), 0, 16);
+  for (int k = 9; k < 24; ++k) append(future, circle_frame(k), 0, 16);
   write(reg + "/far_future_utime", future);
   return 0;
 }

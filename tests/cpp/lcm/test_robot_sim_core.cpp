@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../loop/allocation_counter.hpp"
+#include "lcm_fixtures.hpp"
 #include "vfo/lcm/robot_sim_core.hpp"
 #include "vfo/lcm/station_core.hpp"
 #include "vfo/math/angles.hpp"
@@ -23,8 +24,8 @@ namespace {
 using vfo_lcm::mtv3_wheel_cmd_t;
 using vfo_lcm::vision_pose_t;
 
-constexpr std::int64_t kBase = 1700000000000000;  // [us] an epoch-like first exposure
-constexpr std::int64_t kPeriodUs = 15625;         // 64 Hz: 1e6 / 64 exactly
+using test::encode;
+using test::kBaseUtime;
 
 const CircleTrajectory& circle() {
   static const CircleTrajectory trajectory{};
@@ -41,7 +42,7 @@ ExperimentParams noiseless() {
 
 RobotSimParams at_base() {
   RobotSimParams p;
-  p.start_utime = kBase;
+  p.start_utime = kBaseUtime;
   p.latency_capacity = 4096;
   return p;
 }
@@ -52,13 +53,6 @@ mtv3_wheel_cmd_t command(std::int64_t frame_sequence, double left, double right)
   c.omega_left = left;
   c.omega_right = right;
   return c;
-}
-
-template <typename Msg>
-std::vector<std::uint8_t> encode(const Msg& msg) {
-  std::vector<std::uint8_t> b(static_cast<std::size_t>(msg.getEncodedSize()));
-  msg.encode(b.data(), 0, static_cast<int>(b.size()));
-  return b;
 }
 
 template <typename Msg>
@@ -110,7 +104,7 @@ TEST(RobotSimCore, FramesBecomeVisionPoseMessages) {
     const Eigen::Vector3d q = robot.plant().pose();
     ASSERT_TRUE(robot.capture(0.0)) << k;
     const vision_pose_t& m = robot.vision_pose();
-    EXPECT_EQ(m.utime, kBase + k * kPeriodUs) << k;  // base + round(t · 1e6)
+    EXPECT_EQ(m.utime, kBaseUtime + k * kFramePeriodUs) << k;  // base + round(t · 1e6)
     EXPECT_EQ(m.sequence, k);
     EXPECT_EQ(m.valid, 1);
     EXPECT_EQ(m.quality, 1.0f);
@@ -144,7 +138,7 @@ TEST(RobotSimCore, DroppedFramesAreFlaggedBlackoutsAndLatencyWarmUpPublishNothin
     if (robot.capture(0.0)) {
       published.push_back(robot.vision_pose().sequence);
       // Delivered two frames late, stamped with its own exposure.
-      EXPECT_EQ(robot.vision_pose().utime, kBase + robot.vision_pose().sequence * kPeriodUs);
+      EXPECT_EQ(robot.vision_pose().utime, kBaseUtime + robot.vision_pose().sequence * kFramePeriodUs);
       EXPECT_EQ(robot.vision_pose().sequence, k - 2);
     }
     robot.advance();
@@ -164,7 +158,7 @@ TEST(RobotSimCore, WheelStateCarriesSpeedsSetPointsAndCounters) {
   for (int k = 0; k < 10; ++k) {
     robot.capture(0.0);
     const auto& s = robot.wheel_state();
-    EXPECT_EQ(s.utime, kBase + k * kPeriodUs);
+    EXPECT_EQ(s.utime, kBaseUtime + k * kFramePeriodUs);
     EXPECT_EQ(s.sequence, k);
     EXPECT_EQ(s.omega_left, robot.plant().wheel_speeds()[0]);
     EXPECT_EQ(s.omega_right, robot.plant().wheel_speeds()[1]);
@@ -315,10 +309,10 @@ TEST(RobotSimCore, BadParametersThrowNamingTheParameter) {
   EXPECT_EQ(message(RobotSimParams{}), "");
 }
 
-// Issue 12, fault 6: `--start-utime 9223372036854775807` overflowed the frame utime, and
+// `--start-utime 9223372036854775807` once overflowed the frame utime, and
 // `[robot] dt = 1e-12` spun the simulator at 100 % (ignoring SIGINT): both are refused at
 // construction, naming the field.
-TEST(RobotSimCore, Fault6ImplausibleStartUtimeAndPlantStepAreRejected) {
+TEST(RobotSimCore, ImplausibleStartUtimeAndPlantStepAreRejected) {
   const auto message = [](const ExperimentParams& e, const RobotSimParams& p) -> std::string {
     try {
       RobotSimCore robot(circle(), e, p);

@@ -10,81 +10,58 @@
 #include <memory>
 #include <vector>
 
-#include "vfo/lcm/station_core.hpp"
+#include "lcm_fixtures.hpp"
 #include "vfo/lcm/clock.hpp"
+#include "vfo/lcm/station_core.hpp"
 
 namespace vfo {
 namespace {
 
+using test::circle;
+using test::encode;
 using vfo_lcm::mtv3_wheel_cmd_t;
 using vfo_lcm::station_command_t;
 using vfo_lcm::vfo_status_t;
 using vfo_lcm::vision_pose_t;
 
-constexpr std::int64_t kBase = 1700000000000000;  // [us] an epoch-like first exposure
-constexpr std::int64_t kPeriodUs = 15625;         // 64 Hz
-
-std::shared_ptr<const Trajectory> circle() { return std::make_shared<CircleTrajectory>(); }
-
-/// Frame k of the robot sitting on the circle's start point (θ = π/2 at (0.3, 0)).
-vision_pose_t frame(std::int64_t k, bool valid = true) {
-  vision_pose_t f{};
-  f.utime = kBase + k * kPeriodUs;
-  f.sequence = k;
-  f.theta = M_PI / 2;
-  f.x = 0.3;
-  f.y = 0.0;
-  f.valid = valid ? 1 : 0;
-  f.quality = 1.0f;
-  return f;
-}
-
-std::vector<std::uint8_t> encode(const vision_pose_t& f) {
-  std::vector<std::uint8_t> b(f.getEncodedSize());
-  f.encode(b.data(), 0, static_cast<int>(b.size()));
-  return b;
-}
-
 TEST(StationCore, FrameGivesTheTrackingLoopCommand) {
   StationCore core(circle(), TrackingLoopParams{});
   TrackingLoop reference(circle(), TrackingLoopParams{});
   for (int k = 0; k < 50; ++k) {
-    const auto bytes = encode(frame(k));
+    const auto bytes = encode(test::resting_frame(k));
     ASSERT_TRUE(core.handle_vision(bytes.data(), static_cast<int>(bytes.size()), 0.0));
     // The station's time is the frame time since the first frame; t0 = 0.
-    const auto& s = reference.step(k * 0.015625, M_PI / 2, 0.3, 0.0);
+    const auto& s = reference.step(k * kFramePeriod, M_PI / 2, 0.3, 0.0);
     EXPECT_EQ(core.command().omega_left, s.command.omega_left) << k;
     EXPECT_EQ(core.command().omega_right, s.command.omega_right) << k;
     EXPECT_EQ(core.command().frame_sequence, k);
     EXPECT_EQ(core.command().sequence, k);
     EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
-    EXPECT_EQ(core.command().utime, kBase + k * kPeriodUs);
+    EXPECT_EQ(core.command().utime, test::kBaseUtime + k * kFramePeriodUs);
   }
   EXPECT_EQ(core.status().frames_accepted, 50);
   EXPECT_EQ(core.status().commands_sent, 50);
   EXPECT_EQ(core.state(), StationState::kRunning);
-  EXPECT_DOUBLE_EQ(core.status().t, 49 * 0.015625);
+  EXPECT_DOUBLE_EQ(core.status().t, 49 * kFramePeriod);
 }
 
 TEST(StationCore, RejectsNonFiniteStaleAndUndecodableFrames) {
   StationCore core(circle(), TrackingLoopParams{});
-  auto good = encode(frame(0));
+  auto good = encode(test::resting_frame(0));
   ASSERT_TRUE(core.handle_vision(good.data(), static_cast<int>(good.size()), 0.0));
   const auto before = core.command();
 
-  vision_pose_t nan = frame(1);
+  vision_pose_t nan = test::resting_frame(1);
   nan.x = std::numeric_limits<double>::quiet_NaN();
-  vision_pose_t inf = frame(2);
+  vision_pose_t inf = test::resting_frame(2);
   inf.theta = std::numeric_limits<double>::infinity();
-  vision_pose_t old = frame(0);  // utime not increasing
+  vision_pose_t old = test::resting_frame(0);  // utime not increasing
   for (const auto& f : {nan, inf, old}) {
     const auto b = encode(f);
     EXPECT_FALSE(core.handle_vision(b.data(), static_cast<int>(b.size()), 0.0));
   }
   // A foreign type (wrong fingerprint), a truncated message, garbage and nothing.
-  vfo_lcm::station_command_t foreign{};
-  std::vector<std::uint8_t> fb(foreign.getEncodedSize());
-  foreign.encode(fb.data(), 0, static_cast<int>(fb.size()));
+  const auto fb = encode(vfo_lcm::station_command_t{});
   EXPECT_FALSE(core.handle_vision(fb.data(), static_cast<int>(fb.size()), 0.0));
   EXPECT_FALSE(core.handle_vision(good.data(), static_cast<int>(good.size()) - 1, 0.0));
   const std::uint8_t junk[3] = {1, 2, 3};
@@ -103,16 +80,16 @@ TEST(StationCore, FrameTimeWatchdogStopsOnLateDropsAndReinitialisesOnReturn) {
   StationParams params;
   params.watchdog_timeout = 0.1;
   StationCore core(circle(), TrackingLoopParams{}, params);
-  for (int k = 0; k < 20; ++k) ASSERT_TRUE(core.handle_frame(frame(k), 0.0));
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(core.handle_frame(test::resting_frame(k), 0.0));
   // Dropped frames within the timeout: the last set-points are held (never a tracking command).
   const auto last = core.command();
-  ASSERT_TRUE(core.handle_frame(frame(20, false), 0.0));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(20, false), 0.0));
   EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_HOLD);
   EXPECT_EQ(core.command().omega_left, last.omega_left);
   EXPECT_EQ(core.command().omega_right, last.omega_right);
   EXPECT_EQ(core.command().frame_sequence, 20);
   // Frame 26 is 7 periods = 109 ms after the last valid one (19): zero command, FAULT.
-  ASSERT_TRUE(core.handle_frame(frame(26, false), 0.0));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(26, false), 0.0));
   EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_WATCHDOG);
   EXPECT_EQ(core.command().omega_left, 0.0);
   EXPECT_EQ(core.command().omega_right, 0.0);
@@ -120,13 +97,13 @@ TEST(StationCore, FrameTimeWatchdogStopsOnLateDropsAndReinitialisesOnReturn) {
   EXPECT_EQ(core.status().watchdog_trips, 1);
   EXPECT_EQ(core.status().sequence_gaps, 5);
   // A valid frame returns: the loop restarts its filter (FrameStatus kInitialised) and tracks.
-  ASSERT_TRUE(core.handle_frame(frame(27), 0.0));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(27), 0.0));
   EXPECT_EQ(core.state(), StationState::kRunning);
   EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
   EXPECT_EQ(core.loop().status().frame, FrameStatus::kInitialised);
   EXPECT_EQ(core.status().recoveries, 1);
   // The reference clock kept running: τ = 27 periods.
-  EXPECT_DOUBLE_EQ(core.status().tau, 27 * 0.015625);
+  EXPECT_DOUBLE_EQ(core.status().tau, 27 * kFramePeriod);
 }
 
 TEST(StationCore, WaitsBeforeTheFirstFrameAndTripsOnlyAfterIt) {
@@ -143,9 +120,9 @@ TEST(StationCore, WaitsBeforeTheFirstFrameAndTripsOnlyAfterIt) {
   EXPECT_EQ(zero.omega_left, 0.0);
   EXPECT_EQ(zero.frame_sequence, -1);
   // An invalid frame is not the first valid one: still WAITING.
-  ASSERT_TRUE(core.handle_frame(frame(0, false), 10.15));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(0, false), 10.15));
   EXPECT_EQ(core.state(), StationState::kWaiting);
-  ASSERT_TRUE(core.handle_frame(frame(1), 10.2));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(1), 10.2));
   EXPECT_EQ(core.state(), StationState::kRunning);
   EXPECT_FALSE(core.check_watchdog(10.25));
   // The vision stops after a first frame: FAULT, one trip; a frame clears it.
@@ -154,7 +131,7 @@ TEST(StationCore, WaitsBeforeTheFirstFrameAndTripsOnlyAfterIt) {
   EXPECT_EQ(core.status().watchdog_trips, 1);
   EXPECT_TRUE(core.check_watchdog(10.5));
   EXPECT_EQ(core.status().watchdog_trips, 1);  // one trip per fault, however long
-  ASSERT_TRUE(core.handle_frame(frame(20), 10.52));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(20), 10.52));
   EXPECT_EQ(core.state(), StationState::kRunning);
   EXPECT_EQ(core.status().watchdog_trips, 1);
 }
@@ -170,7 +147,7 @@ TEST(StationCore, WaitStartIsIdleThenWaitingUntilTheFirstFrame) {
   core.handle_command(start, 0.0);
   EXPECT_EQ(core.state(), StationState::kWaiting);
   EXPECT_EQ(core.status().state, +vfo_status_t::STATE_WAITING);
-  ASSERT_TRUE(core.handle_frame(frame(0), 0.0));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(0), 0.0));
   EXPECT_EQ(core.state(), StationState::kRunning);
   EXPECT_EQ(core.status().watchdog_trips, 0);
   core.stop(0.01);
@@ -183,7 +160,7 @@ TEST(StationCore, StationCommandsStartStopAndSwitchTheCompensator) {
   TrackingLoopParams loop;
   loop.compensation = false;
   StationCore core(circle(), loop, params);
-  ASSERT_TRUE(core.handle_frame(frame(0), 0.0));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(0), 0.0));
   EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_IDLE);
   EXPECT_EQ(core.state(), StationState::kIdle);
 
@@ -193,18 +170,17 @@ TEST(StationCore, StationCommandsStartStopAndSwitchTheCompensator) {
   cmd.command = station_command_t::COMPENSATION_ON;
   EXPECT_FALSE(core.handle_command(cmd, 0.0));
   EXPECT_TRUE(core.loop().compensation());
-  ASSERT_TRUE(core.handle_frame(frame(1), 0.0));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(1), 0.0));
   EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
   EXPECT_DOUBLE_EQ(core.status().tau, 0.0);  // the reference starts at the first frame after START
   EXPECT_EQ(core.status().compensation, 1);
 
   cmd.command = station_command_t::STOP;
-  std::vector<std::uint8_t> b(cmd.getEncodedSize());
-  cmd.encode(b.data(), 0, static_cast<int>(b.size()));
+  const auto b = encode(cmd);
   EXPECT_TRUE(core.handle_station_command(b.data(), static_cast<int>(b.size()), 0.0));
   EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_STOP);
   EXPECT_EQ(core.command().omega_right, 0.0);
-  ASSERT_TRUE(core.handle_frame(frame(2), 0.0));
+  ASSERT_TRUE(core.handle_frame(test::resting_frame(2), 0.0));
   EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_IDLE);
 
   cmd.command = 99;
@@ -265,7 +241,7 @@ TEST(StationCoreMemq, VisionMessageThroughLcmGivesTheSameCommand) {
     }
   }, &ctx);
   lcm_subscribe(lcm, "MTV3_WHEEL_CMD", &MemqCapture::on, &capture);
-  vision_pose_t f = frame(0);
+  vision_pose_t f = test::resting_frame(0);
   f.x = 0.28;  // off the reference: a non-zero command
   const auto b = encode(f);
   lcm_publish(lcm, "VISION_POSE", b.data(), static_cast<unsigned>(b.size()));

@@ -1,6 +1,6 @@
-// StationCore's guards against bad frames (issue 12, "one packet must not lock out or poison the
-// station"): one test per fault of the issue, named after it. Each fault was reproduced on the
-// station before the guards; the tests assert the counts and the commands now.
+// StationCore's answers to bad frames: one packet must neither lock the station out nor poison it.
+// Each case below was reproduced on the station before FrameGuard; the tests assert the counts and
+// the commands. FrameGuard's own verdicts: test_frame_guard.cpp.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "lcm_fixtures.hpp"
 #include "vfo/lcm/channels.hpp"
 #include "vfo/lcm/station_core.hpp"
 #include "vfo/lcm/station_driver.hpp"
@@ -19,30 +20,13 @@
 namespace vfo {
 namespace {
 
+using test::circle;
+using test::kBaseUtime;
 using vfo_lcm::mtv3_wheel_cmd_t;
 using vfo_lcm::vision_pose_t;
 
-constexpr std::int64_t kBase = 1700000000000000;  // [us] an epoch-like first exposure
-constexpr std::int64_t kPeriodUs = 15625;         // 64 Hz
-constexpr double kPeriod = 1.0 / 64;              // [s]
 constexpr std::int64_t kMaxUtime = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kMinUtime = std::numeric_limits<std::int64_t>::min();
-
-std::shared_ptr<const Trajectory> circle() { return std::make_shared<CircleTrajectory>(); }
-
-/// Frame k of a robot driving the paper's circle (r = 0.3 m, 0.93 m/s) exactly on the reference.
-vision_pose_t frame(std::int64_t k, bool valid = true) {
-  const ReferenceSample r = CircleTrajectory().sample(static_cast<double>(k) * kPeriod);
-  vision_pose_t f{};
-  f.utime = kBase + k * kPeriodUs;
-  f.sequence = k;
-  f.theta = r.theta;
-  f.x = r.x;
-  f.y = r.y;
-  f.valid = valid ? 1 : 0;
-  f.quality = 1.0f;
-  return f;
-}
 
 bool finite(const mtv3_wheel_cmd_t& c) { return std::isfinite(c.omega_left) && std::isfinite(c.omega_right); }
 
@@ -72,17 +56,17 @@ vision_pose_t garbage(std::mt19937_64& rng) {
   return f;
 }
 
-// Fault 1: one frame with a far-future utime made every later real frame "non-increasing":
-// FAULT for ever, START did not clear it, ‖e*‖ = 6.5e261 in the status.
-TEST(StationGuards, Fault1FarFutureUtimeOrGarbageNeverLocksTheStationOut) {
+// One frame with a far-future utime once made every later real frame "non-increasing": FAULT for
+// ever, START did not clear it, ‖e*‖ = 6.5e261 in the status.
+TEST(StationGuards, FarFutureUtimeOrGarbageNeverLocksTheStationOut) {
   StationCore core(circle(), TrackingLoopParams{});
   StationCore clean(circle(), TrackingLoopParams{});
   for (int k = 0; k < 50; ++k) {
-    ASSERT_TRUE(core.handle_frame(frame(k), 0.0));
-    ASSERT_TRUE(clean.handle_frame(frame(k), 0.0));
+    ASSERT_TRUE(core.handle_frame(test::circle_frame(k), 0.0));
+    ASSERT_TRUE(clean.handle_frame(test::circle_frame(k), 0.0));
   }
-  vision_pose_t future = frame(50);
-  future.utime = kBase + 1'000'000'000'000'000'000;  // 31,700 years ahead
+  vision_pose_t future = test::circle_frame(50);
+  future.utime = kBaseUtime + 1'000'000'000'000'000'000;  // 31,700 years ahead
   EXPECT_FALSE(core.handle_frame(future, 0.0));
   std::mt19937_64 rng(12);
   int answered = 0;
@@ -91,8 +75,8 @@ TEST(StationGuards, Fault1FarFutureUtimeOrGarbageNeverLocksTheStationOut) {
   EXPECT_EQ(core.status().frames_rejected, 1001);
   // The real frames go on as if nothing had arrived: the same commands bit for bit.
   for (int k = 50; k < 100; ++k) {
-    ASSERT_TRUE(core.handle_frame(frame(k), 0.0));
-    ASSERT_TRUE(clean.handle_frame(frame(k), 0.0));
+    ASSERT_TRUE(core.handle_frame(test::circle_frame(k), 0.0));
+    ASSERT_TRUE(clean.handle_frame(test::circle_frame(k), 0.0));
     expect_same_command(core, clean, k);
   }
   EXPECT_EQ(core.status().frames_accepted, 100);
@@ -101,18 +85,18 @@ TEST(StationGuards, Fault1FarFutureUtimeOrGarbageNeverLocksTheStationOut) {
   EXPECT_EQ(core.status().clock_reanchors, 0);
 }
 
-TEST(StationGuards, Fault1AConsistentRunOfFramesReanchorsTheClock) {
+TEST(StationGuards, AConsistentRunOfFramesReanchorsTheClock) {
   // The camera restarts with its clock 10 s back: resync_frames (5) mutually consistent frames
   // re-anchor the clock, the station's time goes on increasing and tracking resumes.
   StationCore core(circle(), TrackingLoopParams{});
-  for (int k = 0; k < 50; ++k) ASSERT_TRUE(core.handle_frame(frame(k), 0.0));
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(core.handle_frame(test::circle_frame(k), 0.0));
   const double t_before = core.status().t;
   for (int k = 50; k < 54; ++k) {
-    vision_pose_t f = frame(k);
+    vision_pose_t f = test::circle_frame(k);
     f.utime -= 10'000'000;
     EXPECT_FALSE(core.handle_frame(f, 0.0)) << k;
   }
-  vision_pose_t f = frame(54);
+  vision_pose_t f = test::circle_frame(54);
   f.utime -= 10'000'000;
   ASSERT_TRUE(core.handle_frame(f, 0.0));
   EXPECT_EQ(core.status().clock_reanchors, 1);
@@ -120,9 +104,9 @@ TEST(StationGuards, Fault1AConsistentRunOfFramesReanchorsTheClock) {
   EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
   EXPECT_EQ(core.status().recoveries, 1);
   // t continues: the run's extent (4 periods) plus one mean step after the last accepted frame.
-  EXPECT_DOUBLE_EQ(core.status().t, t_before + 5 * kPeriod);
+  EXPECT_DOUBLE_EQ(core.status().t, t_before + 5 * kFramePeriod);
   for (int k = 55; k < 60; ++k) {
-    vision_pose_t g = frame(k);
+    vision_pose_t g = test::circle_frame(k);
     g.utime -= 10'000'000;
     ASSERT_TRUE(core.handle_frame(g, 0.0));
     EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
@@ -130,19 +114,19 @@ TEST(StationGuards, Fault1AConsistentRunOfFramesReanchorsTheClock) {
   EXPECT_EQ(core.state(), StationState::kRunning);
 }
 
-// Fault 2: one frame at x = 1e308 (finite) gave zero commands for ever with NaN estimates while
-// the status said RUNNING; outliers of 0.5 m … 1e20 m pushed ‖e*‖ to 0.26–0.95 m.
-TEST(StationGuards, Fault2PoseOutliersAreGatedAndNeverReachTheLoop) {
+// One frame at x = 1e308 (finite) once gave zero commands for ever with NaN estimates while the
+// status said RUNNING; outliers of 0.5 m … 1e20 m pushed ‖e*‖ to 0.26–0.95 m.
+TEST(StationGuards, PoseOutliersAreHeldAndNeverReachTheLoop) {
   const std::vector<double> outliers{0.5, 1.0, 10.0, 1e3, 1e20, 1e308};
   StationCore core(circle(), TrackingLoopParams{});
   StationCore clean(circle(), TrackingLoopParams{});  // never sees the outlier frames
   std::int64_t k = 0;
   for (; k < 30; ++k) {
-    core.handle_frame(frame(k), 0.0);
-    clean.handle_frame(frame(k), 0.0);
+    core.handle_frame(test::circle_frame(k), 0.0);
+    clean.handle_frame(test::circle_frame(k), 0.0);
   }
   for (const double d : outliers) {
-    vision_pose_t bad = frame(k);
+    vision_pose_t bad = test::circle_frame(k);
     bad.x += d;
     const mtv3_wheel_cmd_t last = core.command();
     ASSERT_TRUE(core.handle_frame(bad, 0.0));
@@ -152,8 +136,8 @@ TEST(StationGuards, Fault2PoseOutliersAreGatedAndNeverReachTheLoop) {
     EXPECT_EQ(core.command().frame_sequence, k);
     ++k;
     for (int i = 0; i < 10; ++i, ++k) {
-      ASSERT_TRUE(core.handle_frame(frame(k), 0.0));
-      ASSERT_TRUE(clean.handle_frame(frame(k), 0.0));
+      ASSERT_TRUE(core.handle_frame(test::circle_frame(k), 0.0));
+      ASSERT_TRUE(clean.handle_frame(test::circle_frame(k), 0.0));
       expect_same_command(core, clean, k);
     }
     EXPECT_LT(core.status().error_norm, 1e-3) << d;
@@ -164,24 +148,24 @@ TEST(StationGuards, Fault2PoseOutliersAreGatedAndNeverReachTheLoop) {
   EXPECT_EQ(core.status().recoveries, 0);
   EXPECT_EQ(core.state(), StationState::kRunning);
   // A heading flip by π is gated too.
-  vision_pose_t flipped = frame(k);
+  vision_pose_t flipped = test::circle_frame(k);
   flipped.theta += M_PI;
   ASSERT_TRUE(core.handle_frame(flipped, 0.0));
   EXPECT_EQ(core.status().pose_rejected, static_cast<std::int64_t>(outliers.size()) + 1);
 }
 
-TEST(StationGuards, Fault2ARealJumpIsAcceptedAfterAShortRun) {
+TEST(StationGuards, ARealJumpIsAcceptedAfterAShortRun) {
   // The robot is picked up and put down 1 m away: resync_frames − 1 frames are held, the next
   // one re-initialises the loop from the new pose.
   StationCore core(circle(), TrackingLoopParams{});
-  for (int k = 0; k < 30; ++k) core.handle_frame(frame(k), 0.0);
+  for (int k = 0; k < 30; ++k) core.handle_frame(test::circle_frame(k), 0.0);
   for (int k = 30; k < 34; ++k) {
-    vision_pose_t f = frame(k);
+    vision_pose_t f = test::circle_frame(k);
     f.x += 1.0;
     ASSERT_TRUE(core.handle_frame(f, 0.0));
     EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_HOLD) << k;
   }
-  vision_pose_t f = frame(34);
+  vision_pose_t f = test::circle_frame(34);
   f.x += 1.0;
   ASSERT_TRUE(core.handle_frame(f, 0.0));
   EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
@@ -192,9 +176,9 @@ TEST(StationGuards, Fault2ARealJumpIsAcceptedAfterAShortRun) {
   EXPECT_NEAR(core.status().pose_used[1], f.x, 0.02);
 }
 
-// Fault 3 (libFuzzer): a NaN wheel command after 242 runs (first frame θ = 0, x = −8.19e306);
+// Found by libFuzzer: a NaN wheel command after 242 runs (first frame θ = 0, x = −8.19e306), and
 // signed overflow in the utime arithmetic.
-TEST(StationGuards, Fault3FuzzedFramesNeverGiveANonFiniteCommandOrOverflow) {
+TEST(StationGuards, FuzzedFramesNeverGiveANonFiniteCommandOrOverflow) {
   StationCore core(circle(), TrackingLoopParams{});
   vision_pose_t first{};
   first.utime = 1;
@@ -206,7 +190,7 @@ TEST(StationGuards, Fault3FuzzedFramesNeverGiveANonFiniteCommandOrOverflow) {
   // Extreme utimes in every order: each difference would overflow int64.
   for (const std::int64_t u : {kMaxUtime, kMinUtime, kMaxUtime - 1, kMinUtime + 1, std::int64_t{0},
                                kMaxUtime, kMaxUtime}) {
-    vision_pose_t f = frame(0);
+    vision_pose_t f = test::circle_frame(0);
     f.utime = u;
     core.handle_frame(f, 1e300);
     EXPECT_TRUE(finite(core.command()));
@@ -224,10 +208,10 @@ TEST(StationGuards, Fault3FuzzedFramesNeverGiveANonFiniteCommandOrOverflow) {
   }
   // Watchdog commands at absurd monotonic times saturate instead of overflowing.
   StationCore fresh(circle(), TrackingLoopParams{});
-  ASSERT_TRUE(fresh.handle_frame(frame(0), 0.0));
+  ASSERT_TRUE(fresh.handle_frame(test::circle_frame(0), 0.0));
   EXPECT_EQ(fresh.watchdog_command(1e300).utime, kMaxUtime);
-  EXPECT_EQ(fresh.watchdog_command(-1e300).utime, kBase + kMinUtime);
-  EXPECT_EQ(fresh.watchdog_command(std::nan("")).utime, kBase);
+  EXPECT_EQ(fresh.watchdog_command(-1e300).utime, kBaseUtime + kMinUtime);
+  EXPECT_EQ(fresh.watchdog_command(std::nan("")).utime, kBaseUtime);
 }
 
 /// A trajectory that turns NaN after 0.5 s: the only way left to make the loop's output
@@ -245,11 +229,11 @@ class PoisonedTrajectory final : public Trajectory {
   CircleTrajectory circle_;
 };
 
-TEST(StationGuards, Fault3NonFiniteLoopOutputBecomesACountedZeroCommand) {
+TEST(StationGuards, NonFiniteLoopOutputBecomesACountedZeroCommand) {
   StationCore core(std::make_shared<PoisonedTrajectory>(), TrackingLoopParams{});
   std::int64_t nonzero = 0;
   for (int k = 0; k < 64; ++k) {
-    ASSERT_TRUE(core.handle_frame(frame(k), 0.0));
+    ASSERT_TRUE(core.handle_frame(test::circle_frame(k), 0.0));
     ASSERT_TRUE(finite(core.command())) << k;
     ASSERT_TRUE(std::isfinite(core.status().error_norm)) << k;
     nonzero += core.command().omega_left != 0.0 ? 1 : 0;
@@ -261,17 +245,17 @@ TEST(StationGuards, Fault3NonFiniteLoopOutputBecomesACountedZeroCommand) {
   EXPECT_EQ(core.state(), StationState::kFault);
 }
 
-// Fault 4a: frames flagged invalid whose utime advances 1 us each gave 20,000 non-zero tracking
+// Frames flagged invalid whose utime advances 1 us each once gave 20,000 non-zero tracking
 // commands in 2 s while the status said FAULT.
-TEST(StationGuards, Fault4InvalidFramesNeverProduceTrackingCommands) {
+TEST(StationGuards, InvalidFramesNeverProduceTrackingCommands) {
   StationCore core(circle(), TrackingLoopParams{});  // watchdog_timeout 0.1 s
   double now = 0.0;
-  for (int k = 0; k < 20; ++k, now += kPeriod) {
-    ASSERT_TRUE(core.handle_frame(frame(k), now));
+  for (int k = 0; k < 20; ++k, now += kFramePeriod) {
+    ASSERT_TRUE(core.handle_frame(test::circle_frame(k), now));
     core.check_watchdog(now);
   }
-  const double last_valid = now - kPeriod;
-  vision_pose_t f = frame(19, false);
+  const double last_valid = now - kFramePeriod;
+  vision_pose_t f = test::circle_frame(19, false);
   int tracking = 0, held = 0, zero_after_trip = 0, answered = 0;
   for (int i = 0; i < 20000; ++i) {
     now += 1e-4;  // 20,000 frames in 2 s of wall time
@@ -298,22 +282,22 @@ TEST(StationGuards, Fault4InvalidFramesNeverProduceTrackingCommands) {
   EXPECT_EQ(core.status().frames_dropped, 20000);
 }
 
-// Fault 4b: a station frozen 500 ms (SIGSTOP) then resumed sent tracking commands from frames
-// up to 501 ms old: the kernel queue delivered them all at once.
-TEST(StationGuards, Fault4BacklogAfterAStallIsOldAndNotTracked) {
+// A station frozen 500 ms (SIGSTOP) then resumed once sent tracking commands from frames up to
+// 501 ms old: the kernel queue delivered them all at once.
+TEST(StationGuards, BacklogAfterAStallAnswersWithZeroCommands) {
   StationCore core(circle(), TrackingLoopParams{});  // max_frame_age 0.1 s
   const double latency = 0.001;  // [s] exposure → receipt
   std::int64_t k = 0;
-  for (; k < 64; ++k) ASSERT_TRUE(core.handle_frame(frame(k), k * kPeriod + latency));
+  for (; k < 64; ++k) ASSERT_TRUE(core.handle_frame(test::circle_frame(k), k * kFramePeriod + latency));
   // Frozen for 32 frames (500 ms); on resume all of them arrive within 1 ms.
-  const double resume = k * kPeriod + 0.5;
+  const double resume = k * kFramePeriod + 0.5;
   int old_tracked = 0, stale = 0;
   for (int i = 0; i < 32; ++i, ++k) {
     const double now = resume + 1e-5 * i;
-    ASSERT_TRUE(core.handle_frame(frame(k), now));
-    const double age = now - (k * kPeriod + latency);
+    ASSERT_TRUE(core.handle_frame(test::circle_frame(k), now));
+    const double age = now - (k * kFramePeriod + latency);
     if (core.command().source == mtv3_wheel_cmd_t::SOURCE_TRACKING) {
-      old_tracked += age > 0.1 + kPeriod ? 1 : 0;
+      old_tracked += age > 0.1 + kFramePeriod ? 1 : 0;
     } else {
       EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_WATCHDOG);
       EXPECT_EQ(core.command().omega_left, 0.0);
@@ -326,13 +310,13 @@ TEST(StationGuards, Fault4BacklogAfterAStallIsOldAndNotTracked) {
   EXPECT_EQ(core.status().stale_frames, stale);
   // Live frames again: tracked, RUNNING.
   for (int i = 0; i < 10; ++i, ++k) {
-    ASSERT_TRUE(core.handle_frame(frame(k), k * kPeriod + latency));
+    ASSERT_TRUE(core.handle_frame(test::circle_frame(k), k * kFramePeriod + latency));
     EXPECT_EQ(core.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
   }
   EXPECT_EQ(core.state(), StationState::kRunning);
 }
 
-TEST(StationGuards, Fault4FrameAgeIgnoresASlowCameraAndConstantReplayTime) {
+TEST(StationGuards, FrameAgeIgnoresASlowCameraAndConstantReplayTime) {
   // A simulation at half speed (frames every 2 T of wall time) and a replay (now constant) are
   // never old; a permanent 200 ms increase of the latency is accepted (0.2 − 0.1) / 0.02 = 5 s
   // after the last good frame's receipt, 0.2 s of which pass before the first late one arrives:
@@ -340,8 +324,8 @@ TEST(StationGuards, Fault4FrameAgeIgnoresASlowCameraAndConstantReplayTime) {
   StationCore slow(circle(), TrackingLoopParams{});
   StationCore replay(circle(), TrackingLoopParams{});
   for (int k = 0; k < 640; ++k) {
-    slow.handle_frame(frame(k), 2.0 * k * kPeriod);
-    replay.handle_frame(frame(k), 0.0);
+    slow.handle_frame(test::circle_frame(k), 2.0 * k * kFramePeriod);
+    replay.handle_frame(test::circle_frame(k), 0.0);
   }
   EXPECT_EQ(slow.status().stale_frames, 0);
   EXPECT_EQ(replay.status().stale_frames, 0);
@@ -349,8 +333,8 @@ TEST(StationGuards, Fault4FrameAgeIgnoresASlowCameraAndConstantReplayTime) {
 
   StationCore shifted(circle(), TrackingLoopParams{});
   int k = 0;
-  for (; k < 64; ++k) shifted.handle_frame(frame(k), k * kPeriod);
-  for (; k < 64 * 8; ++k) shifted.handle_frame(frame(k), k * kPeriod + 0.2);
+  for (; k < 64; ++k) shifted.handle_frame(test::circle_frame(k), k * kFramePeriod);
+  for (; k < 64 * 8; ++k) shifted.handle_frame(test::circle_frame(k), k * kFramePeriod + 0.2);
   EXPECT_EQ(shifted.status().stale_frames, 307);
   EXPECT_EQ(shifted.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
   EXPECT_EQ(shifted.state(), StationState::kRunning);
@@ -363,20 +347,20 @@ TEST(StationGuards, WatchdogDeadlineIsTheLastValidReceiptPlusTheTimeout) {
   EXPECT_TRUE(std::isnan(core.watchdog_deadline()));
   EXPECT_FALSE(core.check_watchdog(5.0));
   EXPECT_DOUBLE_EQ(core.watchdog_deadline(), 5.1);
-  ASSERT_TRUE(core.handle_frame(frame(0), 5.05));
+  ASSERT_TRUE(core.handle_frame(test::circle_frame(0), 5.05));
   EXPECT_DOUBLE_EQ(core.watchdog_deadline(), 5.05 + 0.1);
   // Invalid frames do not move it.
-  ASSERT_TRUE(core.handle_frame(frame(1, false), 5.07));
+  ASSERT_TRUE(core.handle_frame(test::circle_frame(1, false), 5.07));
   EXPECT_DOUBLE_EQ(core.watchdog_deadline(), 5.05 + 0.1);
   EXPECT_FALSE(core.check_watchdog(std::nextafter(core.watchdog_deadline(), 0.0)));
   EXPECT_TRUE(core.check_watchdog(core.watchdog_deadline()));  // trips at the deadline itself
   EXPECT_EQ(core.state(), StationState::kFault);
 }
 
-// Fault 5: `--vision-channel "["` segfaulted (lcm_subscribe returned NULL, then
+// `--vision-channel "["` once segfaulted (lcm_subscribe returned NULL, then
 // lcm_subscription_set_queue_capacity on it); `--status-channel VISION_POSE` or
 // `--vision-channel '.*'` made the station hear its own messages.
-TEST(StationGuards, Fault5BadOrSelfLoopingChannelsAreRejectedAtConstruction) {
+TEST(StationGuards, BadOrSelfLoopingChannelsAreRejectedAtConstruction) {
   const auto message = [](const LcmConfig& lcm) -> std::string {
     StationCore core(circle(), TrackingLoopParams{});
     StationDriverOptions options;
