@@ -3,6 +3,9 @@
 // and channels, the key of authenticated LCM, the status line and the latency report. Each program adds them with
 // add_lcm_options() and lays them over the TOML's [lcm] section with apply_lcm_options().
 
+#include <signal.h>
+
+#include <csignal>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -92,6 +95,17 @@ inline void apply_lcm_options(const LcmCliOptions& options, LcmConfig& config) {
         std::pair{&options.key_file, &config.key_file}}) {
     if (!given->empty()) *field = *given;
   }
+}
+
+/// Makes SIGINT, SIGTERM, SIGHUP (terminal gone) and SIGQUIT end the program's run (its driver
+/// then stops cleanly); returns the flag they set, for the driver's run().
+inline const volatile std::sig_atomic_t& stop_on_signals() {
+  static volatile std::sig_atomic_t stop = 0;
+  struct sigaction sa {};
+  sa.sa_handler = [](int) { stop = 1; };
+  sigemptyset(&sa.sa_mask);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaction(sig, &sa, nullptr);
+  return stop;
 }
 
 }  // namespace vfo::cli

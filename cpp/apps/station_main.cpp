@@ -1,7 +1,7 @@
 // vfo-station: the PC station of the paper's Fig. 3 as an LCM program. Vision frames in, rescaled
-// wheel commands and telemetry out; see vfo/lcm/station_core.hpp for the behaviour.
+// wheel commands and telemetry out. The behaviour is StationCore's (vfo/lcm/station_core.hpp), the
+// transport StationDriver's; this program parses options and wires them.
 
-#include <csignal>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -15,14 +15,6 @@
 #include "vfo/lcm/station_config.hpp"
 #include "vfo/lcm/station_core.hpp"
 #include "vfo/lcm/station_driver.hpp"
-
-namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-
-void on_signal(int) { g_stop = 1; }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"vfo-station: VFO tracking loop driven by LCM vision frames (Michałek et al. 2009, Fig. 3)"};
@@ -57,18 +49,13 @@ int main(int argc, char** argv) {
     const auto core = vfo::make_station_core(config, station);
     vfo::StationDriver driver(*core, options);
     vfo::cli::apply_realtime(realtime, "vfo-station");  // after every check: LCM is open
-
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    // SIGHUP (terminal gone) and SIGQUIT end the station like SIGINT: with a stop command.
-    for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaction(sig, &sa, nullptr);
+    const volatile std::sig_atomic_t& stop = vfo::cli::stop_on_signals();
     std::fprintf(stderr, "[vfo-station] %s: %s -> %s, status %s, commands %s, watchdog %.3f s%s%s\n",
                  lcm.url.c_str(), lcm.vision_channel.c_str(), lcm.command_channel.c_str(),
                  lcm.status_channel.c_str(), lcm.station_command_channel.c_str(),
                  station.watchdog_timeout, wait_start ? ", waiting for START" : "",
                  lcm.key_file.empty() ? "" : ", authenticated LCM");
-    return driver.run(g_stop);
+    return driver.run(stop);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vfo-station: %s\n", e.what());
     return 2;

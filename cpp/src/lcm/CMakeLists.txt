@@ -5,7 +5,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VFO_SODIUM REQUIRED IMPORTED_TARGET libsodium)
 add_library(vfo_lcm_driver STATIC auth.cpp channels.cpp clock.cpp frame_guard.cpp robot_sim_core.cpp
-                           station_config.cpp station_core.cpp station_driver.cpp
+                           robot_sim_driver.cpp station_config.cpp station_core.cpp station_driver.cpp
                            station_lcm.cpp)
 add_library(vfo::lcm_driver ALIAS vfo_lcm_driver)
 target_link_libraries(vfo_lcm_driver PUBLIC vfo::core vfo::lcm_types)

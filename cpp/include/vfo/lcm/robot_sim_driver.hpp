@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// The LCM side of vfo-robot-sim, in the shape of StationDriver: one lcm_t handle, the command and
+/// station-status subscriptions, the step loop (real time, or lock-step paced by `speed`) and the
+/// status lines. All decisions are RobotSimCore's; this class only moves bytes, reads the
+/// monotonic clock and paces.
+
+#include <csignal>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vfo/config/experiment_config.hpp"
+#include "vfo/lcm/auth.hpp"
+#include "vfo/lcm/robot_sim_core.hpp"
+
+struct _lcm_t;
+struct _lcm_recv_buf_t;
+
+namespace vfo {
+
+struct RobotSimDriverOptions {
+  LcmConfig lcm{};
+  /// Frames at speed × 64 Hz of wall time: real time in [0.001, 1000], lock-step in [0, 1000]
+  /// (0: unpaced, as fast as the station answers).
+  double speed = 1.0;
+  double print_period = 1.0;   ///< status line period on stderr; ≤ 0: no lines at all [s]
+  std::string latency_report;  ///< if not empty, the core's latency report written here on exit
+};
+
+/// @throws std::invalid_argument on a bad option: `speed` out of range (`lockstep`: the robot's
+///         mode), a bad or self-looping channel, an unwritable latency_report.
+void validate(const RobotSimDriverOptions& options, bool lockstep);
+
+class RobotSimDriver {
+ public:
+  /// With lcm.key_file set, every message received is verified (vfo/lcm/auth.hpp) before the core
+  /// sees it and every message published is sealed.
+  /// @throws std::invalid_argument on a bad option (see validate()) or key_file,
+  ///         std::runtime_error if LCM cannot open the URL or subscribe.
+  RobotSimDriver(RobotSimCore& robot, const RobotSimDriverOptions& options);
+  ~RobotSimDriver();
+  RobotSimDriver(const RobotSimDriver&) = delete;
+  RobotSimDriver& operator=(const RobotSimDriver&) = delete;
+
+  /// Steps the robot until `stop_flag` becomes non-zero (set by a signal handler) or the core has
+  /// finished. Returns the process exit code (2: the latency report could not be written).
+  int run(const volatile std::sig_atomic_t& stop_flag);
+
+ private:
+  static void on_command(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
+  static void on_status(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
+  /// Authenticated LCM: verifies the received bytes in place; false when they are rejected.
+  bool accept(const char* channel, const void*& data, int& size) noexcept;
+  template <typename Msg>
+  void publish(const std::string& channel, const Msg& msg);
+  /// Waits up to `seconds` for LCM messages (at least 1 ms).
+  void handle_for(double seconds);
+  /// Real time: handles messages and runs the board watchdog until the next tick.
+  void wait_for_tick(double next_tick, const volatile std::sig_atomic_t& stop_flag);
+  void print_status(double t) const;
+  void print_heartbeat_loss(double t);
+  bool write_latency_report() const;
+
+  RobotSimCore& robot_;
+  RobotSimDriverOptions options_;
+  _lcm_t* lcm_ = nullptr;
+  std::optional<LcmSigner> signer_;      // set with a key_file
+  std::optional<LcmVerifier> verifier_;  // set with a key_file
+  std::vector<std::uint8_t> buffer_;     // encode buffer, sized once
+  std::int64_t seen_losses_ = 0;         // heartbeat losses already printed
+};
+
+}  // namespace vfo

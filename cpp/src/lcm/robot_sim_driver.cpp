@@ -1,0 +1,197 @@
+#include "vfo/lcm/robot_sim_driver.hpp"
+
+#include <lcm/lcm.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "vfo/lcm/channels.hpp"
+#include "vfo/lcm/clock.hpp"
+
+namespace vfo {
+
+namespace {
+
+constexpr int kBufferSize = 4096;  // larger than every vfo_lcm message
+
+int received_size(const lcm_recv_buf_t* rbuf) {
+  return static_cast<int>(std::min<std::uint32_t>(rbuf->data_size, INT_MAX));
+}
+
+}  // namespace
+
+void validate(const RobotSimDriverOptions& options, bool lockstep) {
+  const double speed = options.speed;
+  if (!(speed >= 0.0 && speed <= 1000.0) || (!lockstep && speed < 1e-3)) {
+    std::ostringstream what;
+    what << "--speed must be in [0.001, 1000] (0 too with --lockstep), got " << speed;
+    throw std::invalid_argument(what.str());
+  }
+  const LcmConfig& c = options.lcm;
+  validate_channels({{"command_channel", c.command_channel}, {"status_channel", c.status_channel}},
+                    {{"vision_channel", c.vision_channel}, {"wheel_state_channel", c.wheel_state_channel}});
+  if (!options.latency_report.empty()) require_writable_file("latency_report", options.latency_report);
+}
+
+RobotSimDriver::RobotSimDriver(RobotSimCore& robot, const RobotSimDriverOptions& options)
+    : robot_(robot), options_(options), buffer_(kBufferSize) {
+  validate(options, robot.params().lockstep);
+  const LcmConfig& c = options.lcm;
+  if (!c.key_file.empty()) {
+    const LcmAuthKey key = load_lcm_key(c.key_file);
+    signer_.emplace(key);
+    verifier_.emplace(key);
+    robot_.set_auth_counters(verifier_->counters());
+  }
+  lcm_ = lcm_create(c.url.c_str());
+  if (lcm_ == nullptr) throw std::runtime_error("LCM: cannot open URL '" + c.url + "'");
+  for (const auto& [channel, handler] : {std::pair{&c.command_channel, &RobotSimDriver::on_command},
+                                         std::pair{&c.status_channel, &RobotSimDriver::on_status}}) {
+    if (lcm_subscribe(lcm_, channel->c_str(), handler, this) == nullptr) {
+      lcm_destroy(lcm_);
+      lcm_ = nullptr;
+      throw std::runtime_error("LCM: cannot subscribe to '" + *channel + "'");
+    }
+  }
+}
+
+RobotSimDriver::~RobotSimDriver() {
+  if (lcm_ != nullptr) lcm_destroy(lcm_);
+}
+
+bool RobotSimDriver::accept(const char* channel, const void*& data, int& size) noexcept {
+  const bool ok = verify_and_unwrap(verifier_ ? &*verifier_ : nullptr, channel, data, size);
+  if (verifier_) robot_.set_auth_counters(verifier_->counters());
+  return ok;
+}
+
+void RobotSimDriver::on_command(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
+  auto* self = static_cast<RobotSimDriver*>(user);
+  int size = received_size(rbuf);
+  const void* data = rbuf->data;
+  if (self->accept(channel, data, size)) self->robot_.handle_command(data, size, monotonic_seconds());
+}
+
+void RobotSimDriver::on_status(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
+  auto* self = static_cast<RobotSimDriver*>(user);
+  int size = received_size(rbuf);
+  const void* data = rbuf->data;
+  if (self->accept(channel, data, size)) self->robot_.handle_status(data, size, monotonic_seconds());
+}
+
+template <typename Msg>
+void RobotSimDriver::publish(const std::string& channel, const Msg& msg) {
+  LcmSigner* signer = signer_ ? &*signer_ : nullptr;
+  const int n = encode_message(msg, signer, channel.c_str(), buffer_.data(), kBufferSize);
+  if (n > 0) lcm_publish(lcm_, channel.c_str(), buffer_.data(), static_cast<unsigned>(n));
+}
+
+void RobotSimDriver::handle_for(double seconds) {
+  lcm_handle_timeout(lcm_, std::max(1, static_cast<int>(std::ceil(seconds * 1e3))));
+}
+
+void RobotSimDriver::wait_for_tick(double next_tick, const volatile std::sig_atomic_t& stop_flag) {
+  for (;;) {
+    const double now = monotonic_seconds();
+    robot_.check_watchdog(now);
+    const double left = next_tick - now;
+    if (left <= 0.0 || stop_flag != 0) break;
+    handle_for(std::min(left, 0.005));
+  }
+}
+
+int RobotSimDriver::run(const volatile std::sig_atomic_t& stop_flag) {
+  const LcmConfig& lc = options_.lcm;
+  const bool lockstep = robot_.params().lockstep;
+  const bool print = options_.print_period > 0;
+  std::fprintf(stderr, "[vfo-robot-sim] %s: %s -> %s, ground %s, %s%s\n", lc.url.c_str(),
+               lc.command_channel.c_str(), lc.vision_channel.c_str(), robot_.plant().ground().name.c_str(),
+               lockstep ? "lock-step" : "real time", signer_ ? ", authenticated LCM" : "");
+  const double speed = options_.speed;
+  const double tick = speed > 0.0 ? robot_.period() / speed : 0.0;  // [s] wall time per frame
+  double next_tick = monotonic_seconds();
+  robot_.check_watchdog(next_tick);  // the command timeout counts from now
+  double last_print = next_tick;
+  while (stop_flag == 0 && !robot_.finished()) {
+    if (robot_.capture(monotonic_seconds())) publish(lc.vision_channel, robot_.vision_pose());
+    publish(lc.wheel_state_channel, robot_.wheel_state());
+    if (lockstep) {
+      for (double now = monotonic_seconds(); stop_flag == 0 && robot_.waiting(now); now = monotonic_seconds()) {
+        handle_for(robot_.wait_deadline() - now);
+      }
+      if (speed > 0.0) {
+        // Paced lock-step: bursts of thousands of messages a second overflow the UDP receive
+        // buffers of other listeners (lcm-logger) and they lose messages.
+        next_tick += tick;
+        sleep_until(next_tick);
+      }
+    } else {
+      next_tick += tick;
+      wait_for_tick(next_tick, stop_flag);
+      if (monotonic_seconds() - next_tick > 0.5) next_tick = monotonic_seconds();  // fell behind
+      sleep_until(next_tick);
+    }
+    const double t = robot_.time();
+    robot_.advance();
+    const double now = monotonic_seconds();
+    // Checked every frame against the wall clock, so a line comes about once a period at any
+    // speed, 0 (unpaced lock-step) included.
+    if (print) print_heartbeat_loss(t);
+    if (print && now - last_print >= options_.print_period) {
+      print_status(t);
+      last_print = now;
+    }
+  }
+  if (print) print_status(robot_.time());  // the last line: where the run ended
+  return !options_.latency_report.empty() && !write_latency_report() ? 2 : 0;
+}
+
+void RobotSimDriver::print_heartbeat_loss(double t) {
+  const std::int64_t losses = robot_.counters().heartbeat_losses;
+  if (losses <= seen_losses_) return;
+  seen_losses_ = losses;
+  std::fprintf(stderr, "[vfo-robot-sim] t %.2f s: no station heartbeat on %s for %.3f s: wheels stopped "
+               "(loss %lld)\n", t, options_.lcm.status_channel.c_str(), robot_.params().heartbeat_timeout,
+               static_cast<long long>(seen_losses_));
+}
+
+void RobotSimDriver::print_status(double t) const {
+  const Eigen::Vector3d q = robot_.plant().pose();
+  const RobotSimCounters& c = robot_.counters();
+  char auth[160] = "";
+  if (c.authenticated) {
+    std::snprintf(auth, sizeof auth,
+                  " | auth ok %lld, rejected %lld (none %lld, cut %lld, key %lld, tag %lld, replay %lld)",
+                  static_cast<long long>(c.auth.accepted), static_cast<long long>(c.auth.rejected()),
+                  static_cast<long long>(c.auth.unauthenticated), static_cast<long long>(c.auth.truncated),
+                  static_cast<long long>(c.auth.wrong_key), static_cast<long long>(c.auth.bad_tag),
+                  static_cast<long long>(c.auth.replayed));
+  }
+  std::fprintf(stderr,
+               "[vfo-robot-sim] t %.2f s | frames %lld | commands %lld (bad %lld, non-finite %lld, "
+               "clamped %lld) | timeouts %lld%s | heartbeat losses %lld%s (refused %lld)%s | "
+               "q [%.3f %.3f %.3f]\n",
+               t, static_cast<long long>(c.frames_published),
+               static_cast<long long>(c.commands_received), static_cast<long long>(c.bad_commands),
+               static_cast<long long>(c.nonfinite_commands), static_cast<long long>(c.clamped_commands),
+               static_cast<long long>(c.command_timeouts), robot_.watchdog_stopped() ? " STOPPED" : "",
+               static_cast<long long>(c.heartbeat_losses), robot_.heartbeat_lost() ? " LOST" : "",
+               static_cast<long long>(c.commands_without_heartbeat), auth, q[0], q[1], q[2]);
+}
+
+bool RobotSimDriver::write_latency_report() const {
+  std::FILE* f = std::fopen(options_.latency_report.c_str(), "w");
+  if (f == nullptr || std::fputs(robot_.latency_report_json().c_str(), f) < 0 || std::fclose(f) != 0) {
+    std::fprintf(stderr, "vfo-robot-sim: latency_report: cannot write '%s'\n",
+                 options_.latency_report.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace vfo
