@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
     options.lcm = config.lcm;
     options.latency_report = lcm_options.latency_report;
     if (lcm_options.quiet) options.print_period = 0.0;
-    vfo::validate(options, params.lockstep);  // before the robot's own checks, as always
+    vfo::validated(options, params.lockstep);  // before the robot's own checks, as always
     params.command_timeout = 1e-3 * command_timeout_ms;
     params.lockstep_wait = 1e-3 * lockstep_wait_ms;
     params.heartbeat_timeout = 1e-3 * heartbeat_timeout_ms;

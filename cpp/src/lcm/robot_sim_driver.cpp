@@ -17,15 +17,13 @@ namespace vfo {
 
 namespace {
 
-constexpr int kBufferSize = 4096;  // larger than every vfo_lcm message
-
 int received_size(const lcm_recv_buf_t* rbuf) {
   return static_cast<int>(std::min<std::uint32_t>(rbuf->data_size, INT_MAX));
 }
 
 }  // namespace
 
-void validate(const RobotSimDriverOptions& options, bool lockstep) {
+const RobotSimDriverOptions& validated(const RobotSimDriverOptions& options, bool lockstep) {
   const double speed = options.speed;
   if (!(speed >= 0.0 && speed <= 1000.0) || (!lockstep && speed < 1e-3)) {
     std::ostringstream what;
@@ -36,63 +34,34 @@ void validate(const RobotSimDriverOptions& options, bool lockstep) {
   validate_channels({{"command_channel", c.command_channel}, {"status_channel", c.status_channel}},
                     {{"vision_channel", c.vision_channel}, {"wheel_state_channel", c.wheel_state_channel}});
   if (!options.latency_report.empty()) require_writable_file("latency_report", options.latency_report);
+  return options;
 }
 
 RobotSimDriver::RobotSimDriver(RobotSimCore& robot, const RobotSimDriverOptions& options)
-    : robot_(robot), options_(options), buffer_(kBufferSize) {
-  validate(options, robot.params().lockstep);
-  const LcmConfig& c = options.lcm;
-  if (!c.key_file.empty()) {
-    const LcmAuthKey key = load_lcm_key(c.key_file);
-    signer_.emplace(key);
-    verifier_.emplace(key);
-    robot_.set_auth_counters(verifier_->counters());
-  }
-  lcm_ = lcm_create(c.url.c_str());
-  if (lcm_ == nullptr) throw std::runtime_error("LCM: cannot open URL '" + c.url + "'");
-  for (const auto& [channel, handler] : {std::pair{&c.command_channel, &RobotSimDriver::on_command},
-                                         std::pair{&c.status_channel, &RobotSimDriver::on_status}}) {
-    if (lcm_subscribe(lcm_, channel->c_str(), handler, this) == nullptr) {
-      lcm_destroy(lcm_);
-      lcm_ = nullptr;
-      throw std::runtime_error("LCM: cannot subscribe to '" + *channel + "'");
-    }
-  }
-}
-
-RobotSimDriver::~RobotSimDriver() {
-  if (lcm_ != nullptr) lcm_destroy(lcm_);
-}
-
-bool RobotSimDriver::accept(const char* channel, const void*& data, int& size) noexcept {
-  const bool ok = verify_and_unwrap(verifier_ ? &*verifier_ : nullptr, channel, data, size);
-  if (verifier_) robot_.set_auth_counters(verifier_->counters());
-  return ok;
+    : robot_(robot), options_(validated(options, robot.params().lockstep)), lcm_(options.lcm) {
+  if (const AuthCounters* counters = lcm_.auth_counters()) robot_.set_auth_counters(*counters);
+  lcm_.subscribe(options.lcm.command_channel, &RobotSimDriver::on_command, this);
+  lcm_.subscribe(options.lcm.status_channel, &RobotSimDriver::on_status, this);
 }
 
 void RobotSimDriver::on_command(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   auto* self = static_cast<RobotSimDriver*>(user);
   int size = received_size(rbuf);
   const void* data = rbuf->data;
-  if (self->accept(channel, data, size)) self->robot_.handle_command(data, size, monotonic_seconds());
+  if (!self->lcm_.accept(self->robot_, channel, data, size)) return;
+  self->robot_.handle_command(data, size, monotonic_seconds());
 }
 
 void RobotSimDriver::on_status(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   auto* self = static_cast<RobotSimDriver*>(user);
   int size = received_size(rbuf);
   const void* data = rbuf->data;
-  if (self->accept(channel, data, size)) self->robot_.handle_status(data, size, monotonic_seconds());
-}
-
-template <typename Msg>
-void RobotSimDriver::publish(const std::string& channel, const Msg& msg) {
-  LcmSigner* signer = signer_ ? &*signer_ : nullptr;
-  const int n = encode_message(msg, signer, channel.c_str(), buffer_.data(), kBufferSize);
-  if (n > 0) lcm_publish(lcm_, channel.c_str(), buffer_.data(), static_cast<unsigned>(n));
+  if (!self->lcm_.accept(self->robot_, channel, data, size)) return;
+  self->robot_.handle_status(data, size, monotonic_seconds());
 }
 
 void RobotSimDriver::handle_for(double seconds) {
-  lcm_handle_timeout(lcm_, std::max(1, static_cast<int>(std::ceil(seconds * 1e3))));
+  lcm_.handle(std::max(1, static_cast<int>(std::ceil(seconds * 1e3))));
 }
 
 void RobotSimDriver::wait_for_tick(double next_tick, const volatile std::sig_atomic_t& stop_flag) {
@@ -111,15 +80,15 @@ int RobotSimDriver::run(const volatile std::sig_atomic_t& stop_flag) {
   const bool print = options_.print_period > 0;
   std::fprintf(stderr, "[vfo-robot-sim] %s: %s -> %s, ground %s, %s%s\n", lc.url.c_str(),
                lc.command_channel.c_str(), lc.vision_channel.c_str(), robot_.plant().ground().name.c_str(),
-               lockstep ? "lock-step" : "real time", signer_ ? ", authenticated LCM" : "");
+               lockstep ? "lock-step" : "real time", lcm_.authenticated() ? ", authenticated LCM" : "");
   const double speed = options_.speed;
   const double tick = speed > 0.0 ? robot_.period() / speed : 0.0;  // [s] wall time per frame
   double next_tick = monotonic_seconds();
   robot_.check_watchdog(next_tick);  // the command timeout counts from now
   double last_print = next_tick;
   while (stop_flag == 0 && !robot_.finished()) {
-    if (robot_.capture(monotonic_seconds())) publish(lc.vision_channel, robot_.vision_pose());
-    publish(lc.wheel_state_channel, robot_.wheel_state());
+    if (robot_.capture(monotonic_seconds())) lcm_.publish(lc.vision_channel, robot_.vision_pose());
+    lcm_.publish(lc.wheel_state_channel, robot_.wheel_state());
     if (lockstep) {
       for (double now = monotonic_seconds(); stop_flag == 0 && robot_.waiting(now); now = monotonic_seconds()) {
         handle_for(robot_.wait_deadline() - now);

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-#include <tuple>
 
 #include "vfo/lcm/channels.hpp"
 #include "vfo/util/validate.hpp"
@@ -16,7 +15,17 @@ namespace vfo {
 
 namespace {
 
-constexpr int kBufferSize = 4096;  // larger than every vfo_lcm message
+constexpr int kBufferSize = LcmEndpoint::kBufferSize;
+
+const StationDriverOptions& validated(const StationDriverOptions& options) {
+  require_in_range("fault_rate [Hz]", options.fault_rate, kMinFaultRate, kMaxFaultRate);
+  const LcmConfig& c = options.lcm;
+  validate_channels({{"vision_channel", c.vision_channel},
+                     {"station_command_channel", c.station_command_channel}},
+                    {{"command_channel", c.command_channel}, {"status_channel", c.status_channel}});
+  if (!options.latency_report.empty()) require_writable_file("latency_report", options.latency_report);
+  return options;
+}
 
 const char* state_name(std::int8_t state) {
   switch (state) {
@@ -31,21 +40,8 @@ const char* state_name(std::int8_t state) {
 }  // namespace
 
 StationDriver::StationDriver(StationCore& core, const StationDriverOptions& options)
-    : core_(core), options_(options), buffer_(kBufferSize) {
-  require_in_range("fault_rate [Hz]", options.fault_rate, kMinFaultRate, kMaxFaultRate);
-  const LcmConfig& c = options.lcm;
-  validate_channels({{"vision_channel", c.vision_channel},
-                     {"station_command_channel", c.station_command_channel}},
-                    {{"command_channel", c.command_channel}, {"status_channel", c.status_channel}});
-  if (!options.latency_report.empty()) require_writable_file("latency_report", options.latency_report);
-  if (!c.key_file.empty()) {
-    const LcmAuthKey key = load_lcm_key(c.key_file);
-    signer_.emplace(key);
-    verifier_.emplace(key);
-    core_.set_auth_counters(verifier_->counters());
-  }
-  lcm_ = lcm_create(c.url.c_str());
-  if (lcm_ == nullptr) throw std::runtime_error("LCM: cannot open URL '" + c.url + "'");
+    : core_(core), options_(validated(options)), lcm_(options.lcm) {
+  if (const AuthCounters* counters = lcm_.auth_counters()) core_.set_auth_counters(*counters);
   // Preallocated and touched now (resize, then clear keeps the capacity), so that the buffers are
   // resident from the start and the RSS stays flat while they fill (the soak checks it).
   latencies_.resize(options.latency_capacity);
@@ -55,27 +51,8 @@ StationDriver::StationDriver(StationCore& core, const StationDriverOptions& opti
   socket_latencies_.clear();
   // LCM drops the oldest queued messages of a subscription beyond its capacity (default 30);
   // every frame must reach the loop for the run to be a pure function of the frame sequence.
-  for (const auto& [channel, handler, capacity] :
-       {std::tuple{&c.vision_channel, &StationDriver::on_vision, 4096},
-        std::tuple{&c.station_command_channel, &StationDriver::on_station_command, 256}}) {
-    lcm_subscription_t* subscription = lcm_subscribe(lcm_, channel->c_str(), handler, this);
-    if (subscription == nullptr) {
-      lcm_destroy(lcm_);
-      lcm_ = nullptr;
-      throw std::runtime_error("LCM: cannot subscribe to '" + *channel + "'");
-    }
-    lcm_subscription_set_queue_capacity(subscription, capacity);
-  }
-}
-
-StationDriver::~StationDriver() {
-  if (lcm_ != nullptr) lcm_destroy(lcm_);
-}
-
-bool StationDriver::accept(const char* channel, const void*& data, int& size) noexcept {
-  const bool ok = verify_and_unwrap(verifier_ ? &*verifier_ : nullptr, channel, data, size);
-  if (verifier_) core_.set_auth_counters(verifier_->counters());
-  return ok;
+  lcm_.subscribe(options.lcm.vision_channel, &StationDriver::on_vision, this, 4096);
+  lcm_.subscribe(options.lcm.station_command_channel, &StationDriver::on_station_command, this, 256);
 }
 
 void StationDriver::on_vision(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
@@ -86,7 +63,7 @@ void StationDriver::on_vision(const lcm_recv_buf_t* rbuf, const char* channel, v
                  : static_cast<int>(rbuf->data_size);
   const void* data = rbuf->data;
   // A rejected message publishes nothing (no answer to a stranger); the next status counts it.
-  if (!self->accept(channel, data, size)) return;
+  if (!self->lcm_.accept(self->core_, channel, data, size)) return;
   if (self->core_.handle_vision(data, size, received)) {
     self->publish_command();
     const double latency = monotonic_seconds() - received;
@@ -107,26 +84,16 @@ void StationDriver::on_station_command(const lcm_recv_buf_t* rbuf, const char* c
                  ? -1
                  : static_cast<int>(rbuf->data_size);
   const void* data = rbuf->data;
-  if (!self->accept(channel, data, size)) return;
+  if (!self->lcm_.accept(self->core_, channel, data, size)) return;
   if (self->core_.handle_station_command(data, size, monotonic_seconds())) {
     self->publish_command();
   }
   self->publish_status();
 }
 
-void StationDriver::publish_command() {
-  const char* channel = options_.lcm.command_channel.c_str();
-  LcmSigner* signer = signer_ ? &*signer_ : nullptr;
-  const int n = encode_message(core_.command(), signer, channel, buffer_.data(), kBufferSize);
-  if (n > 0) lcm_publish(lcm_, channel, buffer_.data(), n);
-}
+void StationDriver::publish_command() { lcm_.publish(options_.lcm.command_channel, core_.command()); }
 
-void StationDriver::publish_status() {
-  const char* channel = options_.lcm.status_channel.c_str();
-  LcmSigner* signer = signer_ ? &*signer_ : nullptr;
-  const int n = encode_message(core_.status(), signer, channel, buffer_.data(), kBufferSize);
-  if (n > 0) lcm_publish(lcm_, channel, buffer_.data(), n);
-}
+void StationDriver::publish_status() { lcm_.publish(options_.lcm.status_channel, core_.status()); }
 
 void StationDriver::print_line(double now) {
   const auto& s = core_.status();
@@ -230,7 +197,7 @@ int StationDriver::run(const volatile std::sig_atomic_t& stop_flag) {
     if (options_.print_period > 0 && now - last_print_ >= options_.print_period) print_line(now);
     const double wake =
         std::min(now + kPollPeriod, in_fault ? next_fault_publish : core_.watchdog_deadline());
-    const int r = lcm_handle_timeout(lcm_, poll_timeout_ms(wake - monotonic_seconds()));
+    const int r = lcm_.handle(poll_timeout_ms(wake - monotonic_seconds()));
     if (r < 0 && errno != EINTR) {
       std::fprintf(stderr, "[vfo-station] LCM receive error\n");
       rc = 1;

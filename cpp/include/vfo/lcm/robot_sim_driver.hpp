@@ -1,21 +1,18 @@
 #pragma once
 /// @file
-/// The LCM side of vfo-robot-sim, in the shape of StationDriver: one lcm_t handle, the command and
+/// The LCM side of vfo-robot-sim, in the shape of StationDriver: one LcmEndpoint, the command and
 /// station-status subscriptions, the step loop (real time, or lock-step paced by `speed`) and the
 /// status lines. All decisions are RobotSimCore's; this class only moves bytes, reads the
 /// monotonic clock and paces.
 
 #include <csignal>
 #include <cstdint>
-#include <optional>
 #include <string>
-#include <vector>
 
 #include "vfo/config/experiment_config.hpp"
-#include "vfo/lcm/auth.hpp"
+#include "vfo/lcm/lcm_endpoint.hpp"
 #include "vfo/lcm/robot_sim_core.hpp"
 
-struct _lcm_t;
 struct _lcm_recv_buf_t;
 
 namespace vfo {
@@ -29,18 +26,18 @@ struct RobotSimDriverOptions {
   std::string latency_report;  ///< if not empty, the core's latency report written here on exit
 };
 
+/// Checks the options a robot in `lockstep` (or real time) runs with; returns `options`.
 /// @throws std::invalid_argument on a bad option: `speed` out of range (`lockstep`: the robot's
 ///         mode), a bad or self-looping channel, an unwritable latency_report.
-void validate(const RobotSimDriverOptions& options, bool lockstep);
+const RobotSimDriverOptions& validated(const RobotSimDriverOptions& options, bool lockstep);
 
 class RobotSimDriver {
  public:
   /// With lcm.key_file set, every message received is verified (vfo/lcm/auth.hpp) before the core
   /// sees it and every message published is sealed.
-  /// @throws std::invalid_argument on a bad option (see validate()) or key_file,
+  /// @throws std::invalid_argument on a bad option (see validated()) or key_file,
   ///         std::runtime_error if LCM cannot open the URL or subscribe.
   RobotSimDriver(RobotSimCore& robot, const RobotSimDriverOptions& options);
-  ~RobotSimDriver();
   RobotSimDriver(const RobotSimDriver&) = delete;
   RobotSimDriver& operator=(const RobotSimDriver&) = delete;
 
@@ -51,10 +48,6 @@ class RobotSimDriver {
  private:
   static void on_command(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
   static void on_status(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
-  /// Authenticated LCM: verifies the received bytes in place; false when they are rejected.
-  bool accept(const char* channel, const void*& data, int& size) noexcept;
-  template <typename Msg>
-  void publish(const std::string& channel, const Msg& msg);
   /// Waits up to `seconds` for LCM messages (at least 1 ms).
   void handle_for(double seconds);
   /// Real time: handles messages and runs the board watchdog until the next tick.
@@ -65,11 +58,8 @@ class RobotSimDriver {
 
   RobotSimCore& robot_;
   RobotSimDriverOptions options_;
-  _lcm_t* lcm_ = nullptr;
-  std::optional<LcmSigner> signer_;      // set with a key_file
-  std::optional<LcmVerifier> verifier_;  // set with a key_file
-  std::vector<std::uint8_t> buffer_;     // encode buffer, sized once
-  std::int64_t seen_losses_ = 0;         // heartbeat losses already printed
+  LcmEndpoint lcm_;
+  std::int64_t seen_losses_ = 0;  // heartbeat losses already printed
 };
 
 }  // namespace vfo

@@ -1,22 +1,21 @@
 #pragma once
 /// @file
-/// The LCM side of vfo-station: one lcm_t handle, the vision and station-command subscriptions,
+/// The LCM side of vfo-station: one LcmEndpoint, the vision and station-command subscriptions,
 /// and a handle_timeout loop that runs the wall-clock vision watchdog and prints a status line.
 /// All decisions are StationCore's; this class only moves bytes and reads the monotonic clock
 /// (for the watchdog and the latency telemetry, never for control).
 
 #include <csignal>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "vfo/config/experiment_config.hpp"
 #include "vfo/lcm/auth.hpp"
 #include "vfo/lcm/clock.hpp"
+#include "vfo/lcm/lcm_endpoint.hpp"
 #include "vfo/lcm/station_core.hpp"
 
-struct _lcm_t;
 struct _lcm_recv_buf_t;
 
 namespace vfo {
@@ -47,7 +46,6 @@ class StationDriver {
   ///         channel, an unwritable latency_report, a bad key_file), std::runtime_error if LCM
   ///         cannot open the URL.
   StationDriver(StationCore& core, const StationDriverOptions& options);
-  ~StationDriver();
   StationDriver(const StationDriver&) = delete;
   StationDriver& operator=(const StationDriver&) = delete;
 
@@ -62,9 +60,6 @@ class StationDriver {
  private:
   static void on_vision(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
   static void on_station_command(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
-  /// Authenticated LCM: verifies the received bytes in place (data, size become the message
-  /// inside the envelope); false when they are rejected. Always true without a key.
-  bool accept(const char* channel, const void*& data, int& size) noexcept;
   void publish_command();
   void publish_status();
   void print_line(double now);
@@ -77,10 +72,7 @@ class StationDriver {
 
   StationCore& core_;
   StationDriverOptions options_;
-  _lcm_t* lcm_ = nullptr;
-  std::optional<LcmSigner> signer_;      // set with a key_file
-  std::optional<LcmVerifier> verifier_;  // set with a key_file
-  std::vector<std::uint8_t> buffer_;  // encode buffer, sized once
+  LcmEndpoint lcm_;
   std::vector<double> latencies_;     // reserved once
   // Kernel arrival of the frame's datagram → command published: unlike latencies_ it includes
   // LCM's hand-over from its receive thread to the handle loop (telemetry only) [s].
