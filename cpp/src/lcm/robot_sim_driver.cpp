@@ -15,14 +15,6 @@
 
 namespace vfo {
 
-namespace {
-
-int received_size(const lcm_recv_buf_t* rbuf) {
-  return static_cast<int>(std::min<std::uint32_t>(rbuf->data_size, INT_MAX));
-}
-
-}  // namespace
-
 const RobotSimDriverOptions& validated(const RobotSimDriverOptions& options, bool lockstep) {
   const double speed = options.speed;
   if (!(speed >= 0.0 && speed <= 1000.0) || (!lockstep && speed < 1e-3)) {
@@ -40,24 +32,17 @@ const RobotSimDriverOptions& validated(const RobotSimDriverOptions& options, boo
 RobotSimDriver::RobotSimDriver(RobotSimCore& robot, const RobotSimDriverOptions& options)
     : robot_(robot), options_(validated(options, robot.params().lockstep)), lcm_(options.lcm) {
   if (const AuthCounters* counters = lcm_.auth_counters()) robot_.set_auth_counters(*counters);
-  lcm_.subscribe(options.lcm.command_channel, &RobotSimDriver::on_command, this);
-  lcm_.subscribe(options.lcm.status_channel, &RobotSimDriver::on_status, this);
+  lcm_.subscribe(options.lcm.command_channel, &on_message<&RobotSimCore::handle_command>, this);
+  lcm_.subscribe(options.lcm.status_channel, &on_message<&RobotSimCore::handle_status>, this);
 }
 
-void RobotSimDriver::on_command(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
+template <bool (RobotSimCore::*Handle)(const void*, int, double) noexcept>
+void RobotSimDriver::on_message(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   auto* self = static_cast<RobotSimDriver*>(user);
-  int size = received_size(rbuf);
+  int size = static_cast<int>(std::min<std::uint32_t>(rbuf->data_size, INT_MAX));
   const void* data = rbuf->data;
   if (!self->lcm_.accept(self->robot_, channel, data, size)) return;
-  self->robot_.handle_command(data, size, monotonic_seconds());
-}
-
-void RobotSimDriver::on_status(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
-  auto* self = static_cast<RobotSimDriver*>(user);
-  int size = received_size(rbuf);
-  const void* data = rbuf->data;
-  if (!self->lcm_.accept(self->robot_, channel, data, size)) return;
-  self->robot_.handle_status(data, size, monotonic_seconds());
+  (self->robot_.*Handle)(data, size, monotonic_seconds());
 }
 
 void RobotSimDriver::handle_for(double seconds) {

@@ -46,8 +46,9 @@ class RobotSimDriver {
   int run(const volatile std::sig_atomic_t& stop_flag);
 
  private:
-  static void on_command(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
-  static void on_status(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
+  /// The LCM handler of a subscription whose messages go to RobotSimCore::*Handle.
+  template <bool (RobotSimCore::*Handle)(const void*, int, double) noexcept>
+  static void on_message(const _lcm_recv_buf_t* rbuf, const char* channel, void* user);
   /// Waits up to `seconds` for LCM messages (at least 1 ms).
   void handle_for(double seconds);
   /// Real time: handles messages and runs the board watchdog until the next tick.
