@@ -218,6 +218,37 @@ TEST(LcmAuth, ReplayCheckIsPerChannelAndSenderAndOnlyValidTagsMoveIt) {
   EXPECT_EQ(check(v, a2), AuthResult::kReplayed);
 }
 
+TEST(LcmAuth, VerifyAndUnwrapPassesPlainBytesWithoutAKeyAndUnwrapsAVerifiedEnvelope) {
+  const auto bytes = plain(wheel_command(1.0, 2.0));
+  const void* data = bytes.data();
+  int size = static_cast<int>(bytes.size());
+  ASSERT_TRUE(verify_and_unwrap(nullptr, kChannel, data, size));  // authenticated LCM off
+  EXPECT_EQ(data, bytes.data());
+  EXPECT_EQ(size, static_cast<int>(bytes.size()));
+
+  LcmSigner signer(make_key());
+  LcmVerifier verifier(make_key());
+  const auto envelope = sealed(signer, wheel_command(1.0, 2.0));
+  data = envelope.data();
+  size = static_cast<int>(envelope.size());
+  ASSERT_TRUE(verify_and_unwrap(&verifier, kChannel, data, size));
+  EXPECT_EQ(static_cast<const std::uint8_t*>(data), envelope.data() + kAuthHeaderSize);
+  ASSERT_EQ(size, static_cast<int>(bytes.size()));
+  EXPECT_EQ(std::memcmp(data, bytes.data(), bytes.size()), 0);
+  // The same envelope again is a replay; plain bytes are unauthenticated: both left as they were.
+  const void* again = envelope.data();
+  int again_size = static_cast<int>(envelope.size());
+  EXPECT_FALSE(verify_and_unwrap(&verifier, kChannel, again, again_size));
+  EXPECT_EQ(again, envelope.data());
+  EXPECT_EQ(again_size, static_cast<int>(envelope.size()));
+  const void* stranger = bytes.data();
+  int stranger_size = static_cast<int>(bytes.size());
+  EXPECT_FALSE(verify_and_unwrap(&verifier, kChannel, stranger, stranger_size));
+  EXPECT_EQ(verifier.counters().accepted, 1);
+  EXPECT_EQ(verifier.counters().replayed, 1);
+  EXPECT_EQ(verifier.counters().unauthenticated, 1);
+}
+
 TEST(LcmAuth, KeyOffGivesTheBytesOfToday) {
   const auto c = wheel_command(0.25, -0.5);
   std::vector<std::uint8_t> b(4096);

@@ -50,7 +50,8 @@ class LcmEndpoint {
     return ok;
   }
 
-  /// lcm_handle_timeout(): handles messages for up to `timeout_ms`; < 0 on a receive error.
+  /// lcm_handle_timeout(): waits up to `timeout_ms` for a message and handles it; > 0: handled,
+  /// 0: none came, < 0: a receive error.
   int handle(int timeout_ms) noexcept;
 
   bool authenticated() const noexcept { return verifier_.has_value(); }
