@@ -68,7 +68,7 @@ TEST(RobotSimCore, StartsAtTheReferenceWithAZeroSetPoint) {
   EXPECT_NEAR(robot.plant().pose()[1], 0.3, 1e-12);
   EXPECT_NEAR(robot.plant().pose()[2], 0.0, 1e-12);
   EXPECT_EQ(robot.plant().wheel_command(), Eigen::Vector2d::Zero());
-  EXPECT_DOUBLE_EQ(robot.period(), 1.0 / 64.0);
+  EXPECT_DOUBLE_EQ(robot.period(), kFramePeriod);
 }
 
 TEST(RobotSimCore, CommandWatchdogStopsTheWheelsCountsOnceAndRecovers) {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "vfo/lcm/channels.hpp"
+#include "vfo/plant/vision_sensor.hpp"
 #include "vfo/trajectory/trajectory.hpp"
 #include "vfo_lcm/vision_pose_t.hpp"
 

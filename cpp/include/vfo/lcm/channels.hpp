@@ -4,17 +4,11 @@
 /// "^name$" with GLib's g_regex_new (lcm/lcm.c) and returns NULL on an invalid pattern; a
 /// subscription that matches a channel the program publishes on would feed it its own messages.
 
-#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace vfo {
-
-/// The vision channel's frame period, the paper's 64 Hz camera, in whole microseconds: a binary
-/// fraction of a second, so that the station's t = (utime − base) / 1e6 is k T bit for bit.
-inline constexpr std::int64_t kFramePeriodUs = 15625;  ///< [us]
-inline constexpr double kFramePeriod = static_cast<double>(kFramePeriodUs) / 1e6;  ///< [s]
 
 /// A channel and the option that names it ("vision_channel").
 using NamedChannel = std::pair<std::string, std::string>;

@@ -13,9 +13,14 @@
 
 namespace vfo {
 
+/// The paper's camera frame period 1/f_v (64 Hz) in whole microseconds: a binary fraction of a
+/// second, so that frame utimes k · kFramePeriodUs give the station t = k T bit for bit.
+inline constexpr std::int64_t kFramePeriodUs = 15625;  // [us]
+inline constexpr double kFramePeriod = static_cast<double>(kFramePeriodUs) / 1e6;  // [s]
+
 /// Vision-system parameters. Validated by the VisionSensor constructor.
 struct VisionSensorParams {
-  double rate = 64.0;             // [Hz] frame rate f_v of the paper's camera
+  double rate = 1.0 / kFramePeriod;  // [Hz] frame rate f_v of the paper's camera (64 Hz)
   double sigma_position = 0.001;  // [m] per axis; assumed ~1 mm: marker centroiding plus marker-mast calibration error
   double sigma_theta = 0.005;     // [rad] assumed: heading from the marker triangle, ≈ √2 · 0.2 mm / 0.06 m baseline
   int latency_frames = 0;         // [frames] 0..kMaxLatencyFrames; 0 = the frame exposed now is delivered now
