@@ -1,22 +1,15 @@
 #pragma once
 /// @file
-/// StationCore: the PC station of the paper's Fig. 3 without transport — the state machine
-/// (IDLE, WAITING, RUNNING, FAULT) around the tracking loop, fed by frames that FrameGuard has
-/// checked, answering each with a wheel command and keeping the status.
+/// StationCore: the PC station of the paper's Fig. 3 without transport — the state machine (IDLE,
+/// WAITING, RUNNING, FAULT) around the tracking loop, answering each frame FrameGuard passes with
+/// a wheel command. A pure function of the messages' bytes and order (and, through FrameGuard's
+/// age check only, of their receipt times), so a replay is bit-exact.
 ///
-/// Replay exactness: every command that answers a frame is a pure function of the messages handed
-/// to handle_vision() and handle_station_command() (their bytes and order) and, through
-/// FrameGuard's age check only, of their receipt times `now`. `now` otherwise feeds only the
-/// wall-clock watchdog (check_watchdog), the latency telemetry and the utime of watchdog/stop
-/// commands. The vision timeout acts on frames through their utime: a frame more than
-/// `watchdog_timeout` after the last valid one re-initialises the loop (the reference clock keeps
-/// running), and a dropped frame that late answers with a zero command.
-///
-/// Dropped and gated frames never produce a tracking command: they answer with a hold command
-/// (the last set-points repeated, SOURCE_HOLD — what the loop's command history assumes the robot
-/// applies) while the vision is within its timeout and no FAULT is set, else with a zero command.
-/// A backlog frame answers with a zero command and sets FAULT. A non-finite loop output becomes a
-/// zero command (counted), resets the loop and sets FAULT; no non-finite command is published.
+/// Dropped and gated frames answer with a hold command (the last set-points, SOURCE_HOLD: what the
+/// loop's command history assumes the robot applies) while the vision is within watchdog_timeout
+/// of frame time and no FAULT is set, else with a zero command; a valid frame later than that
+/// re-initialises the loop. Backlog frames and non-finite loop outputs give a zero command and
+/// FAULT; no non-finite command is ever published.
 
 #include <cstdint>
 #include <memory>
