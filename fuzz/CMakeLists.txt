@@ -24,4 +24,4 @@ foreach(name IN LISTS VFO_FUZZ_TARGETS)
 endforeach()
 
 add_executable(fuzz_write_seeds write_seeds.cpp)
-target_link_libraries(fuzz_write_seeds PRIVATE vfo::lcm_driver vfo::warnings)
+target_link_libraries(fuzz_write_seeds PRIVATE vfo::test_support vfo::warnings)
