@@ -76,3 +76,21 @@ def keys() -> list[Any]:
 def keys_markdown() -> str:
     """The key table as Markdown (the text of ``configs/README.md``)."""
     return _core.config_keys_markdown()
+
+
+def flat_keys(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """Nested tables as dotted keys: ``{"controller": {"k1": 2.0}}`` and ``{"controller.k1": 2.0}``
+    both give ``{"controller.k1": 2.0}`` (values that are no table kept as they are)."""
+    out: dict[str, Any] = {}
+    for key, value in table.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping):
+            out.update(flat_keys(value, f"{name}."))
+        else:
+            out[name] = value
+    return out
+
+
+def flat_values(toml_text: str) -> dict[str, Any]:
+    """Every key of a TOML text as ``section.key`` → value (the C++ reader's view, :func:`flat_keys`)."""
+    return flat_keys(_core.parse_toml(toml_text))
