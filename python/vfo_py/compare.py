@@ -1,4 +1,4 @@
-"""``vfo compare``: the VFO law beside baseline trackers (issue 10), with and without skid-slip
+"""``vfo compare``: the VFO law beside baseline trackers, with and without skid-slip
 compensation, on the simulated MTv3.
 
 Every combination ground × seed × trajectory × tracker × compensation is one run of
@@ -6,11 +6,11 @@ Every combination ground × seed × trajectory × tracker × compensation is one
 prediction) with ``[controller] kind`` set to the tracker and the compensator fixed ON or OFF for the
 whole run (warm-up included), summarised by :func:`vfo_py.metrics.tracking` over ``t >= 0``:
 RMS and max ‖e*‖, RMS e_θ, control effort ∫(u1² + u2²) dt and the frames where the wheel limit
-rescaled the command. Runs go through the sweep's process pool (:func:`vfo_py.sweep.map_parallel`);
+rescaled the command. Runs go through :func:`vfo_py.parallel.map_parallel` (a process pool or Dask);
 :func:`aggregate` gives mean ± std over the seeds, :func:`write` the Markdown and CSV tables and one
 bar chart per ground (RMS ‖e*‖ per tracker, ON vs OFF, one panel per trajectory).
 
-Trackers (cpp/include/vfo/control/baseline_trackers.hpp): ``vfo`` the paper's law, ``ramsete``
+Trackers (:data:`vfo_py.kinds.TRACKER_KINDS`, cpp/include/vfo/control/tracker.hpp): ``vfo`` the paper's law, ``ramsete``
 (WPILib), ``ltv`` (WPILib's LTV unicycle LQR), ``kanayama`` (Kanayama et al. 1990), ``dfl``
 (Oriolo, De Luca, Vendittelli 2002). Kanayama's law needs u2t > 0 and is not expected to track the
 backward circle.
@@ -19,7 +19,6 @@ backward circle.
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import sys
 import time
@@ -28,13 +27,15 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from vfo_py import atomic, metrics
-from vfo_py.sweep import add_backend_arguments, map_parallel
+from vfo_py import atomic, csv_table, metrics
+from vfo_py.kinds import PAPER_GROUNDS, TRACKER_KINDS
+from vfo_py.parallel import add_backend_arguments, map_parallel
 
 __all__ = ["TRACKERS", "TRAJECTORIES", "METRICS", "expand", "run_one", "run_compare", "aggregate",
            "format_markdown", "write", "report_section", "quick", "add_arguments", "run_args", "main"]
 
-TRACKERS = ("vfo", "ramsete", "ltv", "kanayama", "dfl")
+#: The controller kinds compared (every kind of the core).
+TRACKERS = TRACKER_KINDS
 #: Trajectory name → config overrides.
 TRAJECTORIES: dict[str, dict[str, Any]] = {
     "circle": {"trajectory.type": "circle"},
@@ -88,13 +89,13 @@ def run_one(ground: str, seed: int, trajectory: str, tracker: str, compensation:
     return metrics.tracking(trace)
 
 
-def run_compare(*, grounds: Sequence[str] = ("A", "B", "C"), seeds: Sequence[int] = (1, 2, 3),
+def run_compare(*, grounds: Sequence[str] = PAPER_GROUNDS, seeds: Sequence[int] = (1, 2, 3),
                 trajectories: Sequence[str] = tuple(TRAJECTORIES), trackers: Sequence[str] = TRACKERS,
                 warmup: float = 2.0, duration: float = 20.0, workers: int = 2,
                 progress: bool = True, scheduler: str | None = None,
                 dask_local: int | None = None) -> list[dict[str, Any]]:
     """Runs every combination (see :func:`expand`) in parallel (a local process pool, or Dask:
-    see :func:`vfo_py.sweep.map_parallel`); one row per run: the run's keys, ``seed``, then
+    see :func:`vfo_py.parallel.map_parallel`); one row per run: the run's keys, ``seed``, then
     :func:`vfo_py.metrics.tracking`'s numbers."""
     runs = expand(grounds=grounds, seeds=seeds, trajectories=trajectories, trackers=trackers)
     results = map_parallel(
@@ -147,15 +148,6 @@ def format_markdown(summary: Sequence[Mapping[str, Any]]) -> str:
     return "\n".join(lines)
 
 
-def _write_csv(rows: Sequence[Mapping[str, Any]], path: Path) -> None:
-    with atomic.atomic_open(path, "w", newline="", encoding="utf-8") as fh:
-        writer = csv.writer(fh)
-        columns = list(rows[0])
-        writer.writerow(columns)
-        for row in rows:
-            writer.writerow([repr(v) if isinstance(v, float) else v for v in (row[c] for c in columns)])
-
-
 def _figure(summary: Sequence[Mapping[str, Any]], ground: str, path: Path) -> None:
     import matplotlib
 
@@ -201,8 +193,8 @@ def write(rows: Sequence[Mapping[str, Any]], out: str | Path) -> dict[str, Path]
     out.mkdir(parents=True, exist_ok=True)
     summary = aggregate(rows)
     paths = {"runs": out / "runs.csv", "summary_csv": out / "summary.csv", "summary_md": out / "summary.md"}
-    _write_csv(rows, paths["runs"])
-    _write_csv(summary, paths["summary_csv"])
+    csv_table.write_csv(rows, paths["runs"])
+    csv_table.write_csv(summary, paths["summary_csv"])
     seeds = sorted({r["seed"] for r in rows})
     atomic.write_text(paths["summary_md"],
         "# Trackers compared\n\n"
@@ -230,7 +222,7 @@ def report_section(result: Mapping[str, Any], base: str | Path) -> str:
         "\"lost\", not as a ranking.", "", *figures, "", format_markdown(result["summary"]), ""])
 
 
-def quick(*, out: str | Path, grounds: Sequence[str] = ("A", "B", "C"), seed: int = 1,
+def quick(*, out: str | Path, grounds: Sequence[str] = PAPER_GROUNDS, seed: int = 1,
           workers: int = 2, progress: bool = False) -> dict[str, Any]:
     """The short version for the demo: one seed, every trajectory and tracker, ON and OFF. Returns
     ``paths`` (as :func:`write`), ``summary`` (the aggregated rows) and ``seconds`` (wall time)."""
@@ -242,7 +234,8 @@ def quick(*, out: str | Path, grounds: Sequence[str] = ("A", "B", "C"), seed: in
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``vfo compare`` (the CLI's subparser and :func:`main` share them)."""
-    parser.add_argument("--grounds", nargs="+", default=["A", "B", "C"], help="ground presets (default A B C)")
+    parser.add_argument("--grounds", nargs="+", default=list(PAPER_GROUNDS),
+                        help=f"ground presets (default {' '.join(PAPER_GROUNDS)})")
     parser.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3], help="vision-noise seeds (default 1 2 3)")
     parser.add_argument("--trajectories", nargs="+", default=list(TRAJECTORIES), choices=list(TRAJECTORIES),
                         help="trajectories (default: all)")

@@ -15,16 +15,19 @@ from __future__ import annotations
 
 import math
 import statistics
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
 import numpy as np
 
 from vfo_py import _core, atomic, metrics
+from vfo_py.kinematic import CONSTANT_SKID_SLIP, skid_slip_text
+from vfo_py.kinds import ESTIMATOR_KINDS, PAPER_GROUNDS
+from vfo_py.parallel import map_parallel
 
-KINDS = ("paper", "observer")
-GROUNDS = ("A", "B", "C")
+#: The estimator kinds compared (every kind of the core) and the grounds.
+KINDS = ESTIMATOR_KINDS
+GROUNDS = PAPER_GROUNDS
 #: Settings of each kind as compared: the paper's scheme exactly as published (law at the frame),
 #: the observer with its defaults (half-step prediction on).
 KIND_OVERRIDES: dict[str, dict[str, Any]] = {
@@ -67,14 +70,15 @@ def _run(job: tuple[str, int, str, Mapping[str, Any]]) -> tuple[float, float, fl
 
 def kinematic_residual(*, kind: str, skid: str, seconds: float = 30.0, seed: int = 7) -> float:
     """RMS ‖e*‖ [m] over the last 10 s on the kinematic plant (2) with noisy 64 Hz vision (the
-    pose filter's σy) and full compensation. `skid`: "constant" (ω_s 0.3 rad/s, v_s* (0.05,
-    −0.08) m/s, world frame) or "per-lap" (lateral 0.1 sin(ω_lap t) m/s in the robot frame)."""
+    pose filter's σy) and full compensation. `skid`: "constant" (:data:`vfo_py.kinematic.CONSTANT_SKID_SLIP`,
+    world frame) or "per-lap" (lateral 0.1 sin(ω_lap t) m/s in the robot frame)."""
+
     circle = _core.CircleTrajectory()
     lap = _core.CircleParams().speed / _core.CircleParams().radius  # [rad/s]
 
     def field(t: float, q: np.ndarray, u: np.ndarray) -> np.ndarray:
         if skid == "constant":
-            return np.array([0.3, 0.05, -0.08])
+            return np.array(CONSTANT_SKID_SLIP)
         lateral = 0.1 * math.sin(lap * t)
         return np.array([0.0, -math.sin(q[0]) * lateral, math.cos(q[0]) * lateral])
 
@@ -99,7 +103,8 @@ def kinematic_residual(*, kind: str, skid: str, seconds: float = 30.0, seed: int
 
 def run_study(*, seeds: int = 10, workers: int = 2,
               progress: Callable[[int, int, str], None] | None = None) -> dict[str, Any]:
-    """Every run of the study (in a process pool); returns the numbers of :func:`markdown`."""
+    """Every run of the study (:func:`vfo_py.parallel.map_parallel`, a process pool); returns the
+    numbers of :func:`markdown`."""
     jobs: dict[tuple, tuple] = {}
     for g in GROUNDS:
         for k in KINDS:
@@ -108,12 +113,9 @@ def run_study(*, seeds: int = 10, workers: int = 2,
             for name, ov in {**variations(), **ground_variations(g)}.items():
                 jobs[("robust", g, k, name)] = (g, 1, k, ov)
             jobs[("lemniscate", g, k)] = (g, 1, k, {"trajectory.type": "lemniscate"})
-    results: dict[tuple, tuple] = {}
-    with ProcessPoolExecutor(workers) as pool:
-        for i, (key, value) in enumerate(zip(jobs, pool.map(_run, jobs.values(), chunksize=4))):
-            results[key] = value
-            if progress is not None:
-                progress(i + 1, len(jobs), "estimator study")
+    outcomes = map_parallel(_run, [(job,) for job in jobs.values()], workers=workers, progress=progress or False,
+                            describe=lambda i: "estimator study")
+    results: dict[tuple, tuple] = dict(zip(jobs, outcomes))
     out: dict[str, Any] = {"seeds": seeds, "by_seed": {}, "robust": {}, "robust_rms": {}, "lemniscate": {},
                            "kinematic": {}, "lost": []}
     for g in GROUNDS:
@@ -178,7 +180,8 @@ def markdown(study: Mapping[str, Any]) -> str:
                                               f"({study['lemniscate'][(g, k)][1] * 1e3:.1f} mm)" for k in KINDS) + " |")
     lines += ["", "### Kinematic plant (2), 64 Hz vision with noise, full compensation: RMS ‖e*‖ over 20–30 s", "",
               "| skid-slip | " + " | ".join(KINDS) + " |", "|---|" + "---:|" * len(KINDS)]
-    for skid, label in (("constant", "constant (ω_s 0.3 rad/s, v_s* (0.05, −0.08) m/s)"),
+    omega_s, v_s = skid_slip_text()
+    for skid, label in (("constant", f"constant (ω_s {omega_s} rad/s, v_s* {v_s} m/s)"),
                         ("per-lap", "lateral 0.1 sin(ω_lap t) m/s, robot frame")):
         lines.append(f"| {label} | " + " | ".join(f"{study['kinematic'][(k, skid)] * 1e3:.2f} mm" for k in KINDS) + " |")
     lines.append("")
@@ -214,3 +217,4 @@ def write_figure(study: Mapping[str, Any], path: str | Path) -> Path:
         fig.savefig(tmp, dpi=110, format=Path(path).suffix.lstrip(".") or "png")
     plt.close(fig)
     return path
+

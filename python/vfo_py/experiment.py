@@ -7,16 +7,14 @@ compensator schedule); no Python runs per step. The result is a :class:`vfo_py.t
 from __future__ import annotations
 
 import copy
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
 
 from vfo_py import _core
 from vfo_py import config as config_io
+from vfo_py.kinds import PAPER_GROUNDS
+from vfo_py.parallel import map_parallel
 from vfo_py.trace import Trace
-
-#: The paper's grounds (section 4.3): A smooth teflon-like, B porous veneered, C smooth varnished.
-PAPER_GROUNDS = ("A", "B", "C")
 
 
 def resolve_config(config: Any = None) -> Any:
@@ -81,7 +79,8 @@ def paper_runs_all_grounds(
     seed: int | None = None,
     progress: Callable[[int, int, str], None] | None = None,
 ) -> dict[str, dict[str, Trace]]:
-    """:func:`paper_runs` for several grounds, run concurrently (the C++ core releases the GIL)."""
+    """:func:`paper_runs` for several grounds, run concurrently on threads
+    (:func:`vfo_py.parallel.map_parallel`; the C++ core releases the GIL)."""
     grounds = list(grounds)
     jobs = [job for g in grounds for job in _paper_jobs(g, config, seed)]
     traces = _run_many(jobs, progress=progress)
@@ -101,16 +100,13 @@ def _paper_jobs(ground: str, config: Any, seed: int | None) -> list[dict[str, An
 
 
 def _run_many(jobs: list[dict[str, Any]], progress: Callable[[int, int, str], None] | None = None) -> list[Trace]:
-    def one(job: dict[str, Any]) -> Trace:
-        return run(config=job["config"], ground=job["ground"], seed=job["seed"], overrides=job["overrides"])
+    # Threads: a Trace stays in this process (no pickling), and the runs spend their time in C++.
+    return map_parallel(_run_job, [(job,) for job in jobs], workers=2, executor="thread", progress=progress or False,
+                        describe=lambda i: jobs[i]["label"])
 
-    results: list[Trace] = []
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        for i, trace in enumerate(pool.map(one, jobs)):
-            results.append(trace)
-            if progress is not None:
-                progress(i + 1, len(jobs), jobs[i]["label"])
-    return results
+
+def _run_job(job: Mapping[str, Any]) -> Trace:
+    return run(config=job["config"], ground=job["ground"], seed=job["seed"], overrides=job["overrides"])
 
 
 def _version() -> str:

@@ -15,6 +15,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from vfo_py import atomic, metrics
+from vfo_py.kinematic import skid_slip_text
 from vfo_py.plots import FIGURE_NAMES, paper_figure_number
 from vfo_py.trace import Trace
 
@@ -171,11 +172,12 @@ def _ground_section(name: str, entry: Mapping[str, Any], base: Path, settle: flo
 
 def _kinematic_section(check: Mapping[str, float]) -> list[str]:
     """The theory check ``make demo`` prints first, as a report section."""
+    omega_s, v_s = skid_slip_text()
     return [
         "## Theory check: kinematic model (2), exact skid-slip",
         "",
         "The VFO law at 1 kHz on the kinematic model (2) with a constant skid-slip "
-        "(v_s* = (0.05, −0.08) m/s, ω_s = 0.3 rad/s) known exactly when compensating, the paper's circle, "
+        f"(v_s* = {v_s} m/s, ω_s = {omega_s} rad/s) known exactly when compensating, the paper's circle, "
         "20 s from an initial error (Δθ, Δx, Δy) = (0.8 rad, 0.1 m, −0.1 m): with compensation the error "
         "falls to the residue of the 1 ms sample-and-hold (the paper's convergence claim for model (2)); "
         "without it a bounded error of the skid's size remains.",
