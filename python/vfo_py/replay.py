@@ -35,18 +35,11 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from vfo_py import _core, atomic, lcm_messages
+from vfo_py import _core, lcm_messages
+from vfo_py.lcm_options import DEFAULT_CHANNELS, add_lcm_arguments, channels_from
 from vfo_py.trace import REQUIRED_SIGNALS, Trace
 
 __all__ = ["ReplayResult", "replay", "to_trace", "vision_frames", "DEFAULT_CHANNELS", "main"]
-
-#: Channel names by role (``vision``, ``command``, ``status``, ``station_command``, ``wheel_state``):
-#: the ``<role>_channel`` fields of the C++ defaults, ``vfo::LcmConfig``.
-DEFAULT_CHANNELS: dict[str, str] = {
-    name[: -len("_channel")]: getattr(_core.LcmConfig(), name)
-    for name in _core.LcmConfig._fields
-    if name.endswith("_channel")
-}
 
 
 @dataclasses.dataclass
@@ -523,15 +516,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--out", default=None, help="write the experiment figures and table here")
     parser.add_argument("--ground", default="log", help="label of the figures (e.g. A)")
     parser.add_argument("--rerun", default=None, metavar="FILE.rrd", help="write the recorded run as a Rerun recording")
-    parser.add_argument("--key-file", default=None,
-                        help="key of an authenticated run (default: the --config's [lcm] key_file)")
-    for key, default in DEFAULT_CHANNELS.items():
-        parser.add_argument(f"--{key.replace('_', '-')}-channel", dest=f"ch_{key}", default=default,
-                            help=f"{key.replace('_', ' ')} channel in the log (default {default})")
+    add_lcm_arguments(parser, channels=tuple(DEFAULT_CHANNELS), url=False,
+                      key_file="key of an authenticated run (default: the --config's [lcm] key_file)")
     args = parser.parse_args(argv)
     try:
         result = replay(log_path=args.log, config=args.config, key_file=args.key_file,
-                        channels={k: getattr(args, f"ch_{k}") for k in DEFAULT_CHANNELS})
+                        channels=channels_from(args, DEFAULT_CHANNELS))
     except (ValueError, FileNotFoundError) as err:
         print(f"vfo replay: error: {err}", file=sys.stderr)
         return 2
@@ -541,17 +531,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         print(f"rerun recording: {view.write_trace(to_trace(result, ground=args.ground), args.rerun)}")
     if args.out is not None and len(result.status["t"]) > 1:
-        from vfo_py import plots
-
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        trace = to_trace(result, ground=args.ground)
-        figures = plots.write_figures(trace, out, ground=args.ground, show_warmup=True)
-        trace.to_npz(out / "trace.npz")
-        trace.to_csv(out / "trace.csv")
-        atomic.write_text(out / "summary.txt", trace.summary() + "\n" + result.summary() + "\n")
-        print(f"figures: {', '.join(str(p) for p in figures.values())}; table: {out / 'summary.txt'}; "
-              f"trace: {out / 'trace.npz'}, {out / 'trace.csv'}")
+        written = to_trace(result, ground=args.ground).write_products(args.out, ground=args.ground, show_warmup=True,
+                                                                       summary_extra=result.summary())
+        print(f"figures: {', '.join(str(p) for p in written['figures'].values())}; table: {written['summary']}; "
+              f"trace: {written['trace']}, {written['csv']}")
     return 0 if result.exact else 1
 
 

@@ -71,10 +71,10 @@ def spy_command(*, url: str, java: str | None = None) -> list[str]:
 
 
 def _default_url(config: str | None) -> str:
-    from vfo_py import _core
+    from vfo_py.lcm_options import DEFAULT_URL
 
     if config is None:
-        return str(_core.LcmConfig().url)
+        return DEFAULT_URL
     from vfo_py import config as config_io
 
     if not Path(config).is_file():
@@ -84,7 +84,9 @@ def _default_url(config: str | None) -> str:
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``vfo spy``."""
-    parser.add_argument("--url", default=None, help="LCM URL (default: --config's [lcm] url, else the built-in one)")
+    from vfo_py.lcm_options import add_lcm_arguments
+
+    add_lcm_arguments(parser, from_config=True, key_file=None)  # --url; lcm-spy shows sealed bytes as they are
     parser.add_argument("--config", default=None, help="experiment TOML whose [lcm] url to spy on")
     parser.add_argument("--java", default=None, help="Java runtime (default: $JAVA_HOME/bin/java, else java on PATH)")
     parser.add_argument("--print-command", action="store_true",

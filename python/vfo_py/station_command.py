@@ -45,14 +45,15 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from vfo_py import _core, lcm_messages
+from vfo_py.lcm_options import DEFAULT_CHANNELS, DEFAULT_URL, add_lcm_arguments
 
 __all__ = ["COMMANDS", "DEFAULT_URL", "encode", "publish", "Schedule", "ScheduleResult", "run_schedule", "main_cmd",
            "main_schedule"]
 
-#: The URL of the C++ defaults (``vfo::LcmConfig``): multicast with ttl=0, never leaves the host.
-DEFAULT_URL: str = _core.LcmConfig().url
 #: Channel of the operator commands (``vfo::LcmConfig``).
-DEFAULT_CHANNEL: str = _core.LcmConfig().station_command_channel
+DEFAULT_CHANNEL: str = DEFAULT_CHANNELS["station_command"]
+#: The option name ``vfo cmd`` and ``vfo schedule`` had for ``--station-command-channel``, still accepted.
+_CHANNEL_ALIAS = {"--channel": "station_command"}
 
 
 def _constants() -> dict[str, int]:
@@ -274,32 +275,28 @@ def add_cmd_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``vfo cmd``."""
     parser.add_argument("command", choices=COMMANDS, help="start: (re)start tracking; stop: zero wheels; "
                         "comp-on / comp-off: skid-slip compensation on / off")
-    parser.add_argument("--url", default=DEFAULT_URL, help=f"LCM URL (default {DEFAULT_URL})")
-    parser.add_argument("--channel", default=DEFAULT_CHANNEL, help=f"command channel (default {DEFAULT_CHANNEL})")
-    parser.add_argument("--key-file", default=None, help="authenticated LCM: seal the command with this key")
+    add_lcm_arguments(parser, channels=("station_command",), aliases=_CHANNEL_ALIAS,
+                      key_file="authenticated LCM: seal the command with this key")
 
 
 def run_cmd(args: argparse.Namespace) -> int:
     try:
-        publish(command=args.command, url=args.url, channel=args.channel, key_file=args.key_file)
+        publish(command=args.command, url=args.url, channel=args.ch_station_command, key_file=args.key_file)
     except ValueError as err:
         print(f"vfo cmd: error: {err}", file=sys.stderr)
         return 2
-    print(f"sent {args.command} on {args.channel}")
+    print(f"sent {args.command} on {args.ch_station_command}")
     return 0
 
 
 def add_schedule_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``vfo schedule``."""
     parser.add_argument("config", help="TOML file: [experiment] warmup, duration, compensation_on; [lcm]")
-    parser.add_argument("--url", default=None, help="LCM URL (default: the config's [lcm] url)")
-    parser.add_argument("--channel", default=None, help="command channel (default: the config's)")
-    parser.add_argument("--status-channel", default=None, help="station status channel (default: the config's)")
+    add_lcm_arguments(parser, channels=("station_command", "status"), from_config=True, aliases=_CHANNEL_ALIAS,
+                      key_file="authenticated LCM: this key (default: the config's [lcm] key_file)")
     parser.add_argument("--no-stop", action="store_true", help="do not send STOP after the last frame")
     parser.add_argument("--start-timeout", type=float, default=30.0, metavar="S",
                         help="give up when no station status arrives within S seconds")
-    parser.add_argument("--key-file", default=None,
-                        help="authenticated LCM: this key (default: the config's [lcm] key_file)")
 
 
 def run_schedule_args(args: argparse.Namespace) -> int:
@@ -307,8 +304,8 @@ def run_schedule_args(args: argparse.Namespace) -> int:
 
     cfg = config_io.load(args.config)
     try:
-        result = run_schedule(config=cfg, url=args.url, station_command_channel=args.channel,
-                              status_channel=args.status_channel, stop_at_end=not args.no_stop,
+        result = run_schedule(config=cfg, url=args.url, station_command_channel=args.ch_station_command,
+                              status_channel=args.ch_status, stop_at_end=not args.no_stop,
                               start_timeout=args.start_timeout,
                               started=lambda: print("station started", flush=True), key_file=args.key_file)
     except TimeoutError as err:

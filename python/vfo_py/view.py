@@ -33,17 +33,21 @@ import signal
 import sys
 import time
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
 from vfo_py import atomic, lcm_messages
+from vfo_py.lcm_options import DEFAULT_CHANNELS, add_lcm_arguments, channels_from
 from vfo_py.trace import Trace
 
-__all__ = ["new_recording", "close_recording", "log_trace", "write_trace", "LiveLogger", "run_live", "main", "TIMELINE"]
+__all__ = ["new_recording", "close_recording", "log_trace", "write_trace", "write_traces", "LiveLogger", "run_live",
+           "main", "TIMELINE"]
 
 #: The timeline every entity is logged on [s].
 TIMELINE = "t"
+#: The station's channels a live view shows (roles of :data:`vfo_py.lcm_options.DEFAULT_CHANNELS`).
+VIEW_ROLES = ("status", "command", "vision")
 
 _SCALARS = {  # entity → trace signal (column of a 2-D signal)
     "error/e_norm": ("e_norm", None),
@@ -125,9 +129,20 @@ def log_trace(trace: Trace, recording: Any, *, prefix: str = "") -> None:
 
 def write_trace(trace: Trace, path: str | Path, *, prefix: str = "", name: str = "vfo") -> Path:
     """:func:`log_trace` into a new ``.rrd`` file at ``path``; returns the path."""
+    return _write_rrd(path, name, [(prefix, trace)])
+
+
+def write_traces(traces: Mapping[str, Trace], path: str | Path, *, name: str = "vfo") -> Path:
+    """Several traces into one new ``.rrd`` file at ``path``, each under its key as the entity
+    prefix (e.g. the ground; no prefix when there is one trace); returns the path."""
+    return _write_rrd(path, name, [(prefix if len(traces) > 1 else "", t) for prefix, t in traces.items()])
+
+
+def _write_rrd(path: str | Path, name: str, items: Sequence[tuple[str, Trace]]) -> Path:
     with atomic.atomic_path(path) as tmp:  # a complete file or none, even on SIGINT
         rec = new_recording(name=name, save=tmp)
-        log_trace(trace, rec, prefix=prefix)
+        for prefix, trace in items:
+            log_trace(trace, rec, prefix=prefix)
         close_recording(rec)
     return Path(path)
 
@@ -143,7 +158,6 @@ class LiveLogger:
     def __init__(self, recording: Any, *, channels: dict[str, str] | None = None, path_period: float = 0.5,
                  key: Any = None):
         from vfo_py import lcm_auth
-        from vfo_py.replay import DEFAULT_CHANNELS
 
         # Authenticated LCM (a vfo_py.lcm_auth.Key): only verified messages are shown, the others
         # counted in ``rejected``.
@@ -260,7 +274,7 @@ def run_live(*, url: str, recording: Any, duration: float | None = None,
 
     live = LiveLogger(recording, channels=channels, key=lcm_auth.key_from(key_file))
     lc = lcm.LCM(url)
-    for role in ("status", "command", "vision"):
+    for role in VIEW_ROLES:
         sub = lc.subscribe(live.channels[role], live.handle)
         sub.set_queue_capacity(4096)
     end = math.inf if duration is None else time.monotonic() + duration
@@ -291,25 +305,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     """``vfo view``: the live view of a vfo-station in a Rerun viewer or an ``.rrd`` file."""
     import argparse
 
-    from vfo_py.replay import DEFAULT_CHANNELS
-    from vfo_py.station_command import DEFAULT_URL
-
     parser = argparse.ArgumentParser(prog="vfo view", description=__doc__.split("\n\n")[0])
-    add_arguments(parser, DEFAULT_URL, DEFAULT_CHANNELS)
+    add_arguments(parser)
     return run_args(parser.parse_args(argv))
 
 
-def add_arguments(parser: Any, default_url: str, channels: dict[str, str]) -> None:
+def add_arguments(parser: Any) -> None:
     """The options of ``vfo view`` (shared by :func:`main` and the ``vfo`` program)."""
-    parser.add_argument("--url", default=default_url, help=f"LCM URL (default {default_url})")
+    add_lcm_arguments(parser, channels=VIEW_ROLES, key_file="authenticated LCM: show only messages sealed with this key")
     parser.add_argument("--save", default=None, metavar="FILE.rrd",
                         help="write the recording to this file, headless (no viewer)")
     parser.add_argument("--duration", type=float, default=None, metavar="S",
                         help="stop after S seconds of wall time (default: until Ctrl-C)")
-    for role in ("status", "command", "vision"):
-        parser.add_argument(f"--{role}-channel", dest=f"ch_{role}", default=channels[role],
-                            help=f"channel of the station's {role} messages (default {channels[role]})")
-    parser.add_argument("--key-file", default=None, help="authenticated LCM: show only messages sealed with this key")
 
 
 def run_args(args: Any) -> int:
@@ -323,7 +330,7 @@ def run_args(args: Any) -> int:
         return 2
     rec = new_recording(name="vfo-station", save=args.save, spawn=args.save is None)
     live = run_live(url=args.url, recording=rec, duration=args.duration,
-                    channels={role: getattr(args, f"ch_{role}") for role in ("status", "command", "vision")},
+                    channels=channels_from(args, VIEW_ROLES),
                     key_file=args.key_file)
     c = live.counts
     print(f"logged {c['status']} status, {c['command']} command, {c['vision']} vision messages "
