@@ -1,75 +1,28 @@
-"""The ``vfo`` console program: a thin layer over :mod:`vfo_py.experiment`, :mod:`vfo_py.plots`,
-:mod:`vfo_py.report`, :mod:`vfo_py.replay`, :mod:`vfo_py.view`, :mod:`vfo_py.station_command` and
-:mod:`vfo_py.spy`. No logic lives here. Bad input (a missing file, a bad key) is one line on stderr and exit status 2."""
+"""The ``vfo`` console program: a thin argparse layer over :mod:`vfo_py.paper`,
+:mod:`vfo_py.experiment`, :mod:`vfo_py.plots`, :mod:`vfo_py.config`, :mod:`vfo_py.tune`,
+:mod:`vfo_py.compare`, :mod:`vfo_py.replay`, :mod:`vfo_py.sweep`, :mod:`vfo_py.view`,
+:mod:`vfo_py.station_command` and :mod:`vfo_py.spy`. No logic lives here. Bad input (a missing file, a bad key) is one line on stderr and exit status 2."""
 
 from __future__ import annotations
 
 import argparse
 import importlib
 import sys
-import time
 from pathlib import Path
 from typing import Sequence
 
-from vfo_py import _core, atomic
-from vfo_py.progress import ProgressBar
+from vfo_py.kinds import ESTIMATOR_KINDS, GROUND_PRESETS, PAPER_GROUNDS
 
 
 def _paper(args: argparse.Namespace) -> int:
-    from vfo_py import experiment, plots, report
+    from vfo_py import paper
 
-    grounds = list(experiment.PAPER_GROUNDS) if args.all_grounds else [args.ground]
-    out = Path(args.out)
-    started = time.perf_counter()
-    config = experiment.resolve_config(args.config)  # a bad config: one line before any progress bar
-    bar = ProgressBar(total=len(grounds) * 3, label="simulating")
-    runs = experiment.paper_runs_all_grounds(grounds=grounds, config=config, seed=args.seed, progress=bar.update)
-    bar.close()
-    out.mkdir(parents=True, exist_ok=True)  # after the runs: a bad config leaves no empty directory
-    entries: dict[str, dict] = {}
-    bar = ProgressBar(total=len(grounds), label="plotting")
-    for ground, traces in runs.items():
-        ground_dir = out / ground if len(grounds) > 1 else out
-        ground_dir.mkdir(parents=True, exist_ok=True)
-        table1 = traces["table1"]
-        table1.to_npz(ground_dir / "trace.npz")
-        table1.to_csv(ground_dir / "trace.csv")
-        atomic.write_text(ground_dir / "summary.txt", table1.summary() + "\n")
-        figures = plots.write_figures(table1, ground_dir, ground=ground)
-        path_figure = plots.write_path_figure(
-            traces["fixed_on"], traces["fixed_off"], ground_dir / "fig_paths.png", ground=ground
-        )
-        entries[ground] = {
-            "trace": table1,
-            "trace_on": traces["fixed_on"],
-            "trace_off": traces["fixed_off"],
-            "figures": figures,
-            "path_figure": path_figure,
-        }
-        bar.update(len(entries), len(grounds), ground)
-    bar.close()
-    from vfo_py.demo import kinematic_check  # demo imports this module
-
-    check = {state: kinematic_check(compensate=state == "ON") for state in ("OFF", "ON")}
-    report_path = report.write_report(results_dir=out, grounds=entries, kinematic_check=check)
-    if args.rerun:
-        _write_rerun({g: e["trace"] for g, e in entries.items()}, args.rerun)
-    for ground, entry in entries.items():
-        print(entry["trace"].summary())
-        print()
-    print(f"report: {report_path}  ({time.perf_counter() - started:.1f} s)")
+    grounds = list(PAPER_GROUNDS) if args.all_grounds else [args.ground]
+    result = paper.reproduce(grounds=grounds, config=args.config, seed=args.seed, out=args.out, rerun=args.rerun)
+    if result.rerun is not None:
+        print(f"rerun recording: {result.rerun}")
+    print(result.summary())
     return 0
-
-
-def _write_rerun(traces: dict, path: str) -> None:
-    """The traces into one Rerun recording (entity prefix: the key, e.g. the ground)."""
-    from vfo_py import view
-
-    rec = view.new_recording(name="vfo", save=path)
-    for prefix, trace in traces.items():
-        view.log_trace(trace, rec, prefix=prefix if len(traces) > 1 else "")
-    view.close_recording(rec)
-    print(f"rerun recording: {path}")
 
 
 def _existing(path: str, what: str) -> str:
@@ -79,23 +32,19 @@ def _existing(path: str, what: str) -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from vfo_py import config, experiment, plots
+    from vfo_py import config, experiment
 
     _existing(args.config, "config file")
     cfg = config.load(args.config)
     config.apply_overrides_text(cfg, "".join(_set_line(item) for item in args.set or []))
     trace = experiment.run(config=cfg, seed=args.seed)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    trace.to_npz(out / "trace.npz")
-    trace.to_csv(out / "trace.csv")
-    atomic.write_text(out / "summary.txt", trace.summary() + "\n")
-    if not args.no_plots:
-        plots.write_figures(trace, out, ground=str(trace.meta.get("ground", "")))
+    trace.write_products(args.out, figures=not args.no_plots)
     if args.rerun:
-        _write_rerun({"": trace}, args.rerun)
+        from vfo_py import view
+
+        print(f"rerun recording: {view.write_trace(trace, args.rerun)}")
     print(trace.summary())
-    print(f"written to {out}")
+    print(f"written to {Path(args.out)}")
     return 0
 
 
@@ -195,19 +144,20 @@ def _compare(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     from vfo_py import __version__
-    from vfo_py.replay import DEFAULT_CHANNELS
-    from vfo_py.station_command import DEFAULT_URL, add_cmd_arguments, add_schedule_arguments
+    from vfo_py.parallel import add_backend_arguments
+    from vfo_py.station_command import add_cmd_arguments, add_schedule_arguments
     from vfo_py.view import add_arguments as add_view_arguments
 
     parser = argparse.ArgumentParser(prog="vfo", description="VFO tracking with skid-slip compensation (Michałek et al., AMCS 2009)")
     parser.add_argument("--version", action="version", version=f"vfo {__version__}", help="print the version and exit")
     sub = parser.add_subparsers(dest="command", required=True)
 
-    paper = sub.add_parser("paper", help="reproduce the paper's section 4 on grounds A, B, C")
+    paper_grounds = ", ".join(PAPER_GROUNDS)
+    paper = sub.add_parser("paper", help=f"reproduce the paper's section 4 on grounds {paper_grounds}")
     which = paper.add_mutually_exclusive_group()
-    presets = list(_core.ground_preset_names())
-    which.add_argument("--ground", default="A", choices=presets, help=f"ground preset ({', '.join(presets)})")
-    which.add_argument("--all-grounds", action="store_true", help="run A, B and C and write one report")
+    which.add_argument("--ground", default=PAPER_GROUNDS[0], choices=GROUND_PRESETS,
+                       help=f"ground preset ({', '.join(GROUND_PRESETS)})")
+    which.add_argument("--all-grounds", action="store_true", help=f"run {paper_grounds} and write one report")
     paper.add_argument("--config", default=None, help="TOML file (default: the paper's values)")
     paper.add_argument("--seed", type=int, default=None, help="vision noise seed")
     paper.add_argument("--out", default="results", help="output directory")
@@ -241,11 +191,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     tune = sub.add_parser("tune", help="filter noises from a recorded run, estimator parameters by simulation")
     tune.add_argument("recording", help="trace.npz of vfo run / vfo paper, or an lcm-logger log")
-    tune.add_argument("--kind", choices=("paper", "observer"), default=None, help="estimator (default: the recording's)")
+    tune.add_argument("--kind", choices=ESTIMATOR_KINDS, default=None, help="estimator (default: the recording's)")
     tune.add_argument("--config", default=None, help="LCM log: the TOML the run used (default: built-in)")
     tune.add_argument("--out", default="results/tune", help="output directory")
-    from vfo_py.sweep import add_backend_arguments
-
     add_backend_arguments(tune)  # --workers, and --scheduler / --dask-local as for vfo sweep
     tune.add_argument("--seeds", type=int, nargs="+", default=[1, 2], help="vision-noise seeds (default 1 2)")
     tune.add_argument("--quick", action="store_true", help="short runs, small grid")
@@ -258,7 +206,7 @@ def build_parser() -> argparse.ArgumentParser:
     compare.set_defaults(func=_compare)
 
     view = sub.add_parser("view", help="live view of a vfo-station in Rerun (or --save FILE.rrd, headless)")
-    add_view_arguments(view, DEFAULT_URL, DEFAULT_CHANNELS)
+    add_view_arguments(view)
     view.set_defaults(func=_view)
 
     cmd = sub.add_parser("cmd", help="send an operator command (start, stop, comp-on, comp-off) to vfo-station")

@@ -7,29 +7,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import numpy as np
-
-from vfo_py import _core, atomic
-from vfo_py.cli import main as cli_main
-
-
-def kinematic_check(*, compensate: bool, period: float = 1e-3, duration: float = 20.0) -> float:
-    """Final ‖e*‖ [m] of the VFO law on the kinematic plant with the constant skid-slip
-    v_s* = (0.05, −0.08) m/s, ω_s = 0.3 rad/s (exact knowledge when compensating)."""
-    slip_vector = np.array([0.3, 0.05, -0.08])
-    circle = _core.CircleTrajectory()
-    controller = _core.VfoController()
-    plant = _core.KinematicPlant(params=_core.KinematicPlantParams(step=period / 4), skid_slip=slip_vector)
-    start = circle.sample(0.0)
-    plant.reset(np.array([start.theta + 0.8, start.x + 0.1, start.y - 0.1]))
-    slip = _core.SkidSlip(omega_s=0.3, v_s=slip_vector[1:]) if compensate else _core.SkidSlip()
-    error = float("nan")
-    for k in range(int(round(duration / period)) + 1):
-        out = controller.compute(circle.sample(k * period), plant.pose, slip)
-        error = float(np.hypot(out.e[1], out.e[2]))
-        plant.set_input(out.u1, out.u2)
-        plant.advance(period)
-    return error
+from vfo_py import atomic, paper
+from vfo_py.kinematic import kinematic_check
 
 
 def estimator_section(results: Path, *, seeds: int = 10) -> str:
@@ -53,19 +32,15 @@ def main() -> int:
     for compensate in (False, True):
         print(f"  compensation {'ON ' if compensate else 'OFF'}: final |e*| = {kinematic_check(compensate=compensate):.2e} m")
     print()
-    rc = cli_main(["paper", "--all-grounds", "--out", "results"])
-    if rc != 0:
-        return rc
+    print(paper.reproduce(out="results").summary())
     print()
     print(estimator_section(Path("results")))
     return compare_baselines(out="results")
 
 
 def compare_baselines(*, out: str = "results") -> int:
-    """The short `vfo compare` (one seed, grounds A, B, C) into ``out``/compare, appended to
+    """The short `vfo compare` (one seed, the paper's grounds) into ``out``/compare, appended to
     ``out``/report.md."""
-    from pathlib import Path
-
     from vfo_py import compare
 
     result = compare.quick(out=Path(out) / "compare")

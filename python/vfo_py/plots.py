@@ -14,7 +14,7 @@ from __future__ import annotations
 import os
 import re
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -24,7 +24,9 @@ from matplotlib.patches import Patch
 from matplotlib.ticker import MultipleLocator
 
 from vfo_py.atomic import atomic_path
-from vfo_py.trace import Trace
+
+if TYPE_CHECKING:  # annotations only: trace.py draws its figures through this module
+    from vfo_py.trace import Trace
 
 __all__ = [
     "FIGURE_NAMES",

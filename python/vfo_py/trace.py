@@ -10,7 +10,8 @@ Symbols follow the paper: ``e_norm`` is ‖e*‖ (position error norm, Figs. 4, 
 is e_θ (Figs. 5, 10, 15), ``v_s_local_*`` is [v_sx^l, v_sy^l] = Rᵀ(θ) v_s* (longitudinal,
 lateral; Figs. 6, 11, 16).
 
-This module needs numpy only (pandas for :meth:`Trace.to_pandas`); it does not import the compiled core.
+This module needs numpy only (pandas for :meth:`Trace.to_pandas`, matplotlib for the figures of
+:meth:`Trace.write_products`); it does not import the compiled core.
 """
 
 from __future__ import annotations
@@ -328,6 +329,28 @@ class Trace:
         with atomic_open(path, "w", encoding="utf-8") as fh:
             np.savetxt(fh, table, delimiter=",", header=header, comments="", fmt=f"%.{CSV_DIGITS}g")
         return path
+
+    def write_products(self, out: str | os.PathLike, *, figures: bool = True, ground: str | None = None,
+                       show_warmup: bool = False, summary_extra: str = "") -> dict[str, Any]:
+        """Writes the products of a run into the folder ``out`` (created): ``trace.npz``
+        (:meth:`to_npz`), ``trace.csv`` (:meth:`to_csv`), ``summary.txt`` (:meth:`summary`, then
+        ``summary_extra`` if given) and, with ``figures``, the five time plots
+        (:func:`vfo_py.plots.write_figures`, titled with ``ground``: default the metadata's).
+
+        Returns:
+            ``{"trace": path, "csv": path, "summary": path, "figures": {name: path}}`` (no
+            figures: an empty dict).
+        """
+        from vfo_py import atomic, plots
+
+        out = Path(out)
+        out.mkdir(parents=True, exist_ok=True)
+        written: dict[str, Any] = {"trace": self.to_npz(out / "trace.npz"), "csv": self.to_csv(out / "trace.csv")}
+        text = self.summary() + "\n" + (summary_extra.rstrip("\n") + "\n" if summary_extra else "")
+        written["summary"] = atomic.write_text(out / "summary.txt", text)
+        label = str(self._meta.get("ground", "")) if ground is None else ground
+        written["figures"] = plots.write_figures(self, out, ground=label, show_warmup=show_warmup) if figures else {}
+        return written
 
     def to_pandas(self) -> "pandas.DataFrame":
         """The trace as a DataFrame: one row per frame, the columns of :meth:`columns` (booleans
