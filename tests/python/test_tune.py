@@ -107,7 +107,7 @@ def test_fragment_parses_and_applying_it_gives_the_tuned_values(fresh_trace, tra
         assert f.position.sigma_a == result.noise.position.sigma_a
         assert f.theta.sigma_a == result.noise.theta.sigma_a
     assert "estimator.kind" not in result.search.best
-    values = tune._values(config_io.dumps(cfg))
+    values = config_io.flat_values(config_io.dumps(cfg))
     assert values["estimator.kind"] == "observer"
     for key in tune.OBSERVER_RATE_KEYS:
         assert values[key] == result.search.best[key]

@@ -1,0 +1,89 @@
+"""``vfo tune`` as one call: noise estimates, the search, the baseline, the files."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+from typing import Sequence
+
+from vfo_py import atomic
+from vfo_py import config as config_io
+from vfo_py.tune.noise import NoiseEstimate, estimate_noise
+from vfo_py.tune.recording import Recording
+from vfo_py.tune.report import fragment_toml, noise_notes, report_markdown, search_notes
+from vfo_py.tune.search import SearchResult, evaluate, search, shared_backend, simulation_config
+
+__all__ = ["TuneResult", "tune"]
+
+
+@dataclasses.dataclass(frozen=True)
+class TuneResult:
+    """Outcome of :func:`tune`: the estimates, the search, the objective of the recording's own
+    filter noises on the same simulated world (``baseline``, mean ``rms_on`` over the seeds and its
+    spread) and the files written."""
+
+    noise: NoiseEstimate
+    search: SearchResult
+    baseline: float
+    baseline_spread: float
+    fragment: str
+    files: dict[str, Path]
+
+
+def tune(
+    *,
+    recording: Recording,
+    out: str | Path,
+    kind: str | None = None,
+    seeds: Sequence[int] = (1, 2),
+    workers: int = 2,
+    quick: bool = False,
+    progress: bool = True,
+    command: str = "vfo tune",
+    scheduler: str | None = None,
+    dask_local: int | None = None,
+) -> TuneResult:
+    """Estimates the noises, searches the estimator's parameters and writes into ``out``:
+    ``tune.toml`` (the fragment), ``tune.md`` (the report) and ``tune_sim.toml`` (the simulation
+    the search ran, tuned values applied: ``vfo run out/tune_sim.toml`` reruns it).
+
+    Args:
+        recording: from :func:`load_recording`.
+        out: output directory (created).
+        kind: estimator kind to tune (None: the recording's).
+        seeds: vision-noise seeds of the simulations.
+        workers: parallel simulations.
+        quick: short schedule and small grid.
+        progress: progress bars on stderr.
+        command: the command line, quoted in the report.
+        scheduler, dask_local: the simulations' backend (see :func:`search`); one LocalCluster
+            serves every sweep of the call.
+    """
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    noise = estimate_noise(recording=recording)
+    kind = kind or config_io.flat_values(recording.config_text)["estimator.kind"]
+    sim = simulation_config(recording=recording, noise=noise, kind=kind, quick=quick)
+    baseline_config = simulation_config(recording=recording, noise=noise, kind=kind, quick=quick, filter_noise=False)
+    with shared_backend(scheduler=scheduler, dask_local=dask_local) as address:
+        found = search(config=sim, kind=kind, seeds=seeds, workers=workers, quick=quick, progress=progress,
+                       scheduler=address)
+        start_case = {k: v for k, v in found.start.items() if k != "scale"}
+        [base] = evaluate(config=baseline_config, cases=[start_case], seeds=found.seeds, workers=workers,
+                           progress=progress, scheduler=address)
+
+    tuned = config_io.loads(sim)
+    config_io.apply_overrides(tuned, {k: v for k, v in found.best.items() if k != "scale"})
+    tuned_text = config_io.dumps(tuned)
+    header = [f"vfo tune: {recording.source}", f"{command}",
+              "apply: vfo run CONFIG with these keys, or vfo_py.config.apply_overrides_text(cfg, text)"]
+    fragment = fragment_toml(recorded_config=recording.config_text, tuned_config=tuned_text,
+                             notes={**noise_notes(noise, recording.truth), **search_notes(found)}, header=header)
+    config_io.loads(fragment)  # the fragment must parse (C++ reader): fail here, not in the user's run
+    files = {"fragment": out / "tune.toml", "report": out / "tune.md", "simulation": out / "tune_sim.toml"}
+    result = TuneResult(noise=noise, search=found, baseline=base["rms_on"], baseline_spread=base["rms_on_std"],
+                        fragment=fragment, files=files)
+    atomic.write_text(files["fragment"], fragment)
+    atomic.write_text(files["simulation"], tuned_text)
+    atomic.write_text(files["report"], report_markdown(result=result, recording=recording, command=command))
+    return result

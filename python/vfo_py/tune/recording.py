@@ -1,0 +1,109 @@
+"""The recording ``vfo tune`` starts from: the measured frames of a run (a simulated trace, whose
+camera frames are rebuilt bit for bit, or an LCM log's vision frames) and its configuration."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from vfo_py import _core
+from vfo_py import config as config_io
+from vfo_py.trace import Trace
+from vfo_py.tune.noise import DIFFERENCE_ORDER
+
+__all__ = ["Recording", "recording_from_trace", "recording_from_log", "load_recording"]
+
+
+@dataclasses.dataclass(frozen=True)
+class Recording:
+    """The measured frames of a run and the configuration it ran with.
+
+    Attributes:
+        t: frame exposure times [s], increasing.
+        pose: (N, 3) measured [θ (wrapped), x, y] [rad, m, m]; NaN where ``valid`` is False.
+        valid: the frame carried a pose.
+        config_text: the run's TOML (as the C++ writer prints it).
+        source: what the frames came from (for the report).
+        truth: the configured camera noise ``{"theta": σ, "position": σ}`` when the run was
+            simulated from ``config_text`` (a trace, or a log of vfo-robot-sim), else None.
+    """
+
+    t: np.ndarray
+    pose: np.ndarray
+    valid: np.ndarray
+    config_text: str
+    source: str
+    truth: dict[str, float] | None = None
+
+
+def _truth(cfg: Any) -> dict[str, float]:
+    s = cfg.experiment.sensor
+    return {"theta": float(s.sigma_theta), "position": float(s.sigma_position)}
+
+
+def recording_from_trace(*, trace: Trace, source: str = "trace") -> Recording:
+    """The frames of a simulated trace (``vfo run`` / ``vfo paper``).
+
+    A trace records the true pose ``q``, not the measured one; the measurement is rebuilt by
+    running the simulator's camera (same parameters, seed and call sequence as
+    :class:`vfo_py._core.ClosedLoopSim`: one ``capture(t, q)`` per row) over the trace, which gives
+    the very frames the loop received (checked against ``frame_valid``).
+
+    Raises:
+        ValueError: the trace has no ``config``/``seed`` metadata (not a simulation), or the rebuilt
+            frames disagree with its ``frame_valid`` (another simulator version or config).
+    """
+    meta = trace.meta
+    if "config" not in meta or "seed" not in meta:
+        raise ValueError("the trace has no 'config' and 'seed' metadata: not a simulated run, "
+                         "its measured frames cannot be rebuilt (use the LCM log of the run)")
+    cfg = config_io.loads(meta["config"])
+    params = cfg.experiment.sensor
+    params.seed = int(meta["seed"])
+    sensor = _core.VisionSensor(params)
+    frames = [sensor.capture(t_k, q_k) for t_k, q_k in zip(trace.t, trace.q)]
+    valid = np.array([f.valid for f in frames], dtype=bool)
+    if "frame_valid" in trace and not np.array_equal(valid, trace["frame_valid"]):
+        raise ValueError("the rebuilt camera frames disagree with the trace's frame_valid: the trace "
+                         "was not written by this simulator with its recorded config and seed")
+    keep = np.array([math.isfinite(f.t) for f in frames])  # latency warm-up: nothing delivered
+    t = np.array([f.t for f in frames])[keep]
+    pose = np.array([[f.theta, f.x, f.y] for f in frames])[keep]
+    return Recording(t=t, pose=pose, valid=valid[keep], config_text=config_io.dumps(cfg), source=source,
+                     truth=_truth(cfg))
+
+
+def recording_from_log(*, log_path: str | Path, config: str | Path | None = None,
+                       channel: str | None = None) -> Recording:
+    """The vision frames of an ``lcm-logger`` log (channel VISION_POSE by default).
+
+    Frames that do not decode, carry a non-finite pose while marked valid, or do not advance
+    utime are left out, as the station rejects them. ``config`` is the TOML the run used (None:
+    the built-in defaults); with it ``truth`` holds its camera noise (the truth when the frames
+    came from vfo-robot-sim on that config).
+
+    Raises:
+        FileNotFoundError: no such log. ValueError: fewer than 2·(k+1) valid frames, or a bad config.
+    """
+    from vfo_py import replay
+
+    t, pose, valid = replay.vision_frames(log_path=log_path, channel=channel)
+    if int(valid.sum()) < 2 * (DIFFERENCE_ORDER + 1):
+        raise ValueError(f"{log_path}: only {int(valid.sum())} valid vision frames; too few to estimate noise")
+    cfg = config_io.load(config) if config is not None else config_io.defaults()
+    return Recording(t=t, pose=pose, valid=valid, config_text=config_io.dumps(cfg), source=f"LCM log {log_path}",
+                     truth=_truth(cfg) if config is not None else None)
+
+
+def load_recording(*, path: str | Path, config: str | Path | None = None) -> Recording:
+    """A ``.npz`` trace (:func:`recording_from_trace`) or an LCM log (:func:`recording_from_log`)."""
+    path = Path(path)
+    if path.suffix == ".npz":
+        if config is not None:
+            raise ValueError("a trace carries its own config; --config is for LCM logs")
+        return recording_from_trace(trace=Trace.from_npz(path), source=f"trace {path}")
+    return recording_from_log(log_path=path, config=config)
