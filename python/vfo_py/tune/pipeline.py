@@ -11,7 +11,7 @@ from vfo_py import config as config_io
 from vfo_py.tune.noise import NoiseEstimate, estimate_noise
 from vfo_py.tune.recording import Recording
 from vfo_py.tune.report import fragment_toml, noise_notes, report_markdown, search_notes
-from vfo_py.tune.search import SearchResult, evaluate, search, shared_backend, simulation_config
+from vfo_py.tune.search import SearchResult, evaluate_cases, search, shared_backend, simulation_config
 
 __all__ = ["TuneResult", "tune"]
 
@@ -69,7 +69,7 @@ def tune(
         found = search(config=sim, kind=kind, seeds=seeds, workers=workers, quick=quick, progress=progress,
                        scheduler=address)
         start_case = {k: v for k, v in found.start.items() if k != "scale"}
-        [base] = evaluate(config=baseline_config, cases=[start_case], seeds=found.seeds, workers=workers,
+        [base] = evaluate_cases(config=baseline_config, cases=[start_case], seeds=found.seeds, workers=workers,
                            progress=progress, scheduler=address)
 
     tuned = config_io.loads(sim)

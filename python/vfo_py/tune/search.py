@@ -66,8 +66,8 @@ def shared_backend(*, scheduler: str | None, dask_local: int | None) -> Iterator
         yield client.scheduler.address
 
 
-def evaluate(*, config: str, cases: Sequence[Mapping[str, float]], seeds: Sequence[int], workers: int,
-              progress: bool, scheduler: str | None = None) -> list[dict[str, Any]]:
+def evaluate_cases(*, config: str, cases: Sequence[Mapping[str, float]], seeds: Sequence[int], workers: int,
+                   progress: bool, scheduler: str | None = None) -> list[dict[str, Any]]:
     """One sweep of ``cases`` × ``seeds`` on ``config`` (on the Dask ``scheduler`` if given, else
     the process pool); per case its keys and the means over the seeds of ``rms_on`` (with
     ``rms_on_std``), ``rms_off`` and ``ratio``."""
@@ -174,7 +174,7 @@ def _search(*, config: str, values: Mapping[str, Any], kind: str, seeds: list[in
 
     def evaluate(candidates: Sequence[Mapping[str, float]]) -> None:
         new = list({tuple(c.values()): dict(c) for c in candidates if tuple(c.values()) not in evaluated}.values())
-        for entry in evaluate(config=config, cases=new, seeds=seeds, workers=workers, progress=progress,
+        for entry in evaluate_cases(config=config, cases=new, seeds=seeds, workers=workers, progress=progress,
                                scheduler=scheduler):
             evaluated[tuple(entry[k] for k in new[0])] = entry
             table.append(entry)
