@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import vfo_py
+from vfo_py.kinematic import CONSTANT_SKID_SLIP
 
 
 def test_wrap_angle_scalar_and_array():
@@ -49,13 +50,13 @@ def test_backward_trajectories_have_negative_u2():
 
 
 def _closed_loop(compensate: bool, period: float = 2e-3, duration: float = 20.0):
-    slip_vec = np.array([0.3, 0.05, -0.08])
+    slip_vec = np.array(CONSTANT_SKID_SLIP)
     circle = vfo_py.CircleTrajectory()
     controller = vfo_py.VfoController(vfo_py.VfoParams(k1=2.0, kp=1.0))
     plant = vfo_py.KinematicPlant(params=vfo_py.KinematicPlantParams(step=period / 4), skid_slip=slip_vec)
     start = circle.sample(0.0)
     plant.reset(np.array([start.theta + 0.8, start.x + 0.1, start.y - 0.1]))
-    slip = vfo_py.SkidSlip(omega_s=0.3, v_s=slip_vec[1:]) if compensate else vfo_py.SkidSlip()
+    slip = vfo_py.SkidSlip(omega_s=slip_vec[0], v_s=slip_vec[1:]) if compensate else vfo_py.SkidSlip()
     e_a = []
     for k in range(int(round(duration / period)) + 1):
         out = controller.compute(circle.sample(k * period), plant.pose, slip)

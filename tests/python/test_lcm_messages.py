@@ -8,15 +8,13 @@ import lcm
 import pytest
 
 import vfo_lcm
+from station_logs import PERIOD_US, vision_frame
 from vfo_py import _core
 
-PERIOD_US = 15625  # 64 Hz
 
 
 def _frame(k: int, *, x: float = 0.28, valid: int = 1) -> vfo_lcm.vision_pose_t:
-    f = vfo_lcm.vision_pose_t()
-    f.utime, f.sequence, f.theta, f.x, f.y, f.valid, f.quality = 10**15 + k * PERIOD_US, k, math.pi / 2, x, 0.0, valid, 1.0
-    return f
+    return vision_frame(k, theta=math.pi / 2, x=x, y=0.0, valid=valid)
 
 
 def test_every_type_round_trips_through_memq() -> None:

@@ -5,7 +5,6 @@ one log, a truncated last event."""
 
 from __future__ import annotations
 
-import math
 import struct
 import subprocess
 import sys
@@ -17,48 +16,17 @@ import pytest
 
 import vfo_lcm
 from lcm_netns import run_scenario
+from station_logs import write_station_log
 from vfo_py import _core, replay
 from vfo_py.trace import REQUIRED_SIGNALS, Trace
 
-PERIOD_US = 15625
 CH = replay.DEFAULT_CHANNELS  # the station's channel names (vfo::LcmConfig defaults)
 
 
 def _write_station_log(path: Path, *, n: int = 200, tamper: int | None = None) -> None:
-    """Simulates a station run: frames of a robot drifting off the circle, the station's answers
-    (StationCore, as vfo-station), a compensator switch and garbage, in one EventLog."""
-    core = _core.StationCore.from_config()
-    log = lcm.EventLog(str(path), "w", overwrite=True)
-    t = 0
-
-    def write(channel: str, data: bytes) -> None:
-        nonlocal t
-        t += 10
-        log.write_event(t, channel, data)
-
-    write(CH["vision"], b"not a frame")
-    core.handle_vision(b"not a frame")
-    write(CH["status"], core.status_bytes())
-    for k in range(n):
-        if k == n // 2:
-            sc = vfo_lcm.station_command_t()
-            sc.command = vfo_lcm.station_command_t.COMPENSATION_OFF
-            write(CH["station_command"], sc.encode())
-            core.handle_station_command(sc.encode())
-        f = vfo_lcm.vision_pose_t()
-        phi = 3.1 * k * PERIOD_US * 1e-6
-        f.utime, f.sequence, f.valid, f.quality = 10**15 + k * PERIOD_US, k, 1, 1.0
-        f.theta, f.x, f.y = phi + math.pi / 2, 0.28 * math.cos(phi), 0.28 * math.sin(phi)
-        if k % 50 == 7:
-            f.valid = 0  # a dropped frame: the loop predicts
-        write(CH["vision"], f.encode())
-        if core.handle_vision(f.encode()):
-            cmd = vfo_lcm.mtv3_wheel_cmd_t.decode(core.command_bytes())
-            if k == tamper:
-                cmd.omega_left = math.nextafter(cmd.omega_left, math.inf)
-            write(CH["command"], cmd.encode())
-        write(CH["status"], core.status_bytes())
-    log.close()
+    """A station run: frames of a robot drifting off the circle, the station's answers, a
+    compensator switch halfway, a dropped frame every 50 and garbage first, in one EventLog."""
+    write_station_log(path, n=n, tamper=tamper, garbage=True, switch_at=n // 2, dropped=range(7, n, 50))
 
 
 def test_replay_of_a_station_log_is_exact(tmp_path: Path) -> None:
@@ -88,7 +56,7 @@ def test_crafted_and_corrupt_logs_are_refused_or_reported_never_a_crash(tmp_path
     path = tmp_path / "run.lcmlog"
     _write_station_log(path)
     good = path.read_bytes()
-    # Fault 7: an event whose data length is 0x7fffffff segfaulted lcm.EventLog. Now it is a
+    # An event whose data length is 0x7fffffff segfaulted lcm.EventLog. Now it is a
     # truncated last event: what precedes it replays exactly, and the summary says so.
     huge = tmp_path / "huge.lcmlog"
     channel = CH["vision"].encode()
@@ -117,7 +85,7 @@ def test_crafted_and_corrupt_logs_are_refused_or_reported_never_a_crash(tmp_path
 
 
 def test_every_cut_of_every_vfo_message_decodes_to_none_never_raises(tmp_path: Path) -> None:
-    # Issue 12 fault 7: a truncated status message gave a struct.error traceback in vfo replay.
+    # A truncated status message gave a struct.error traceback in vfo replay.
     from vfo_py import lcm_messages
 
     core = _core.StationCore.from_config()

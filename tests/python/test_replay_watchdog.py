@@ -1,66 +1,23 @@
-"""vfo replay and the station's wall-clock watchdog (issue 11): the zero commands a station sends
+"""vfo replay and the station's wall-clock watchdog: the zero commands a station sends
 because frames stopped arriving depend on its wall clock, not on the logged frames; the replay
 counts them apart ("watchdog (wall-clock) commands, not recomputable: N") and stays exact on every
 frame's command, those after the blackout included."""
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
-import lcm
 import pytest
 
-import vfo_lcm
 from lcm_netns_ops import run_scenario
-from vfo_py import _core, replay
-
-PERIOD_US = 15625
-CH = replay.DEFAULT_CHANNELS
+from station_logs import write_station_log
+from vfo_py import replay
 
 
 def _write_log_with_trip(path: Path, *, n: int = 160, dark: range = range(60, 100), watchdog_commands: int = 7) -> None:
-    """Frames of the circle answered by StationCore; no frames for `dark`, during which the
-    station's watchdog trips (check_watchdog on a wall clock) and sends zero commands. They take
-    command sequence numbers as in vfo-station (one counter for every command), so the later
-    commands' numbers are shifted by as many (the replay compares set-points, not numbers)."""
-    core = _core.StationCore.from_config()
-    log = lcm.EventLog(str(path), "w", overwrite=True)
-    t = 0
-
-    def write(channel: str, data: bytes) -> None:
-        nonlocal t
-        t += 10
-        log.write_event(t, channel, data)
-
-    write(CH["status"], core.status_bytes())
-    shift = 0
-    last_sequence = -1
-    for k in range(n):
-        now = k * PERIOD_US * 1e-6
-        if k in dark:
-            if k == dark.start + 10:
-                assert core.check_watchdog(now)
-                write(CH["status"], core.status_bytes())
-                for j in range(watchdog_commands):
-                    cmd = vfo_lcm.mtv3_wheel_cmd_t()
-                    cmd.utime, cmd.sequence, cmd.frame_sequence = 10**15 + k * PERIOD_US, last_sequence + 1 + j, -1
-                    cmd.source = vfo_lcm.mtv3_wheel_cmd_t.SOURCE_WATCHDOG
-                    write(CH["command"], cmd.encode())
-                shift = watchdog_commands
-            continue
-        f = vfo_lcm.vision_pose_t()
-        phi = 3.1 * k * PERIOD_US * 1e-6
-        f.utime, f.sequence, f.valid, f.quality = 10**15 + k * PERIOD_US, k, 1, 1.0
-        f.theta, f.x, f.y = phi + math.pi / 2, 0.28 * math.cos(phi), 0.28 * math.sin(phi)
-        write(CH["vision"], f.encode())
-        if core.handle_vision(f.encode(), now):
-            cmd = vfo_lcm.mtv3_wheel_cmd_t.decode(core.command_bytes())
-            cmd.sequence += shift
-            last_sequence = cmd.sequence
-            write(CH["command"], cmd.encode())
-        write(CH["status"], core.status_bytes())
-    log.close()
+    """Frames of the circle answered by StationCore on a clock; no frames for `dark`, during which
+    the station's watchdog trips and sends `watchdog_commands` zero commands."""
+    write_station_log(path, n=n, dark=dark, watchdog_commands=watchdog_commands, clock=True)
 
 
 def test_replay_counts_watchdog_commands_apart(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

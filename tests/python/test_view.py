@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import rerun as rr
-import vfo_lcm
+from station_logs import vision_frame
 from vfo_py import _core, experiment, view
 
 SHORT = {"experiment.warmup": 0.5, "experiment.duration": 2.0, "experiment.compensation_on": [[1.0, 2.0]]}
@@ -68,9 +68,7 @@ def test_several_grounds_share_a_recording_under_prefixes(trace, tmp_path: Path)
 
 
 def _frame(k: int, x: float, y: float, theta: float) -> bytes:
-    f = vfo_lcm.vision_pose_t()
-    f.utime, f.sequence, f.theta, f.x, f.y, f.valid, f.quality = 10**15 + 15625 * k, k, theta, x, y, 1, 1.0
-    return f.encode()
+    return vision_frame(k, theta=theta, x=x, y=y).encode()
 
 
 def test_live_logger_logs_the_station_messages(trace, tmp_path: Path) -> None:
