@@ -1,4 +1,4 @@
-"""Atomic product files (issue 12): vfo_py.atomic writes a temporary beside the target and
+"""Atomic product files: vfo_py.atomic writes a temporary beside the target and
 replaces it; an error or a KeyboardInterrupt in the middle of a write leaves the previous file
 intact and no temporary behind, and SIGINT to a running `vfo run` leaves only complete files."""
 
@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
-from vfo_py import atomic, plots, report, sweep
+from vfo_py import atomic, csv_table, plots, report, sweep
 from vfo_py.trace import Trace
 
 from conftest import make_synthetic_trace
@@ -103,7 +103,7 @@ def test_trace_figure_report_and_sweep_writers_are_atomic(tmp_path, monkeypatch)
     def failing_value(value):
         raise Boom
 
-    monkeypatch.setattr(sweep, "_csv_value", failing_value)
+    monkeypatch.setattr(csv_table, "_value", failing_value)
     with pytest.raises(Boom):
         sweep.write_csv(rows, table)
     assert table.read_bytes() == good_table

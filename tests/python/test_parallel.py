@@ -132,7 +132,7 @@ def test_results_and_failures_land_at_their_index_whatever_the_chunking(monkeypa
     monkeypatch.setitem(parallel.TASK_SECONDS, "pool", task_seconds)
     failures: list[tuple[int, str]] = []
     out = parallel.map_parallel(_fails_on_multiples_of_7, [(i,) for i in range(300)], workers=3, executor="thread",
-                             progress=False, failures=failures)
+                                progress=False, failures=failures)
     assert out == [None if i % 7 == 0 else 3 * i for i in range(300)]
     assert sorted(failures) == [(i, f"ValueError: bad call {i}") for i in range(0, 300, 7)]
 
@@ -199,3 +199,29 @@ def test_ctrl_c_on_a_local_cluster_returns_the_finished_chunks_promptly():
     kept = [i for i, v in enumerate(out) if v is not None]
     assert 0 < len(kept) < 20000 and all(out[i] == i * i for i in kept)
     assert time.monotonic() - started < 30.0
+
+
+def test_a_progress_callable_hears_every_chunk_in_order_of_completion():
+    heard: list[tuple[int, int, str]] = []
+    out = parallel.map_parallel(_square, [(i,) for i in range(50)], workers=2, executor="thread",
+                                progress=lambda done, total, item: heard.append((done, total, item)),
+                                describe=lambda i: f"item {i}")
+    assert out == [i * i for i in range(50)]
+    assert [h[0] for h in heard] == sorted({h[0] for h in heard}) and heard[-1][:2] == (50, 50)
+    assert all(total == 50 and item.startswith("item ") for _, total, item in heard)
+
+
+def test_dask_client_needs_exactly_one_backend():
+    for bad in ({}, {"scheduler": "tcp://127.0.0.1:1", "dask_local": 1}, {"dask_local": 0}):
+        with pytest.raises(ValueError), parallel.dask_client(**bad):
+            pass
+
+
+def test_one_dask_client_serves_several_calls_and_is_closed_after_the_block():
+    with parallel.dask_client(dask_local=1) as client:
+        address = client.scheduler.address
+        first = parallel.map_parallel(pow, [(i, 2) for i in range(5)], scheduler=address, progress=False)
+        second = parallel.map_parallel(pow, [(i, 3) for i in range(5)], scheduler=address, progress=False)
+        assert client.status == "running"  # map_parallel closed its own client, not this one
+    assert first == [i * i for i in range(5)] and second == [i ** 3 for i in range(5)]
+    assert client.status == "closed"

@@ -21,6 +21,7 @@ from conftest import (
     make_synthetic_trace,
 )
 
+from vfo_py import plots
 from vfo_py.trace import REQUIRED_SIGNALS, Interval, Trace
 
 
@@ -122,7 +123,7 @@ def test_npz_round_trip(tmp_path, synthetic_trace):
 
 
 def test_crafted_empty_and_truncated_npz_files_are_refused_before_any_allocation(tmp_path, synthetic_trace):
-    # Issue 12: a crafted .npy header made np.load try to allocate 745 GiB; an empty or cut-off
+    # A crafted .npy header made np.load try to allocate 745 GiB; an empty or cut-off
     # file gave a traceback. Each is now a ValueError naming the file, and `vfo plot` one line.
     header = "{'descr': '<f8', 'fortran_order': False, 'shape': (100000000000,), }"
     header += " " * (118 - len(header)) + "\n"
@@ -149,6 +150,22 @@ def test_npz_without_suffix_is_written_where_asked(tmp_path, synthetic_trace):
     path = synthetic_trace.to_npz(tmp_path / "trace_file")
     assert path.exists() and not (tmp_path / "trace_file.npz").exists()
     assert len(Trace.from_npz(path)) == len(synthetic_trace)
+
+
+def test_write_products_writes_the_npz_csv_summary_and_figures(tmp_path, synthetic_trace):
+    written = synthetic_trace.write_products(tmp_path / "run", summary_extra="replayed: exact")
+    assert written["trace"] == tmp_path / "run" / "trace.npz" and written["csv"] == tmp_path / "run" / "trace.csv"
+    again = Trace.from_npz(written["trace"])
+    for key in synthetic_trace:
+        np.testing.assert_array_equal(again[key], synthetic_trace[key])
+    assert written["csv"].read_text(encoding="utf-8").splitlines()[0] == ",".join(synthetic_trace.csv_columns())
+    assert written["summary"].read_text(encoding="utf-8") == synthetic_trace.summary() + "\nreplayed: exact\n"
+    assert sorted(written["figures"]) == sorted(plots.FIGURE_NAMES)
+    assert all(p.parent == tmp_path / "run" and p.read_bytes().startswith(b"\x89PNG") for p in written["figures"].values())
+    bare = synthetic_trace.write_products(tmp_path / "bare", figures=False)
+    assert bare["figures"] == {} and sorted(p.name for p in (tmp_path / "bare").iterdir()) == [
+        "summary.txt", "trace.csv", "trace.npz"]
+    assert bare["summary"].read_text(encoding="utf-8") == synthetic_trace.summary() + "\n"
 
 
 def test_csv_has_units_in_the_header_and_nine_significant_digits(tmp_path, synthetic_trace):
