@@ -6,7 +6,7 @@ Each backend's steady-state throughput comes from two sweeps of the same runs, a
 whole: (N − N/5) / (T_N − T_N/5), so what a call costs beyond its runs (the workers' imports, the
 last tasks' imbalance, shut-down) cancels. The pool's sweeps start their own pools (as `vfo sweep`
 does: its start-up of about 0.2 s varies little and cancels); Dask's two run on one LocalCluster
-started for them by the product's own code (``sweep._dask_client``, same settings as
+started for them by the product's own code (``parallel.dask_client``, same settings as
 ``--dask-local``) and warmed up, because a LocalCluster's start-up (0.4–1 s) varies too much to
 cancel. The fixed cost a ``--dask-local`` sweep pays beyond its runs (cluster start-up, the
 workers' imports, shut-down) is measured separately, ``T - N/5 / rate`` of a fresh
@@ -55,7 +55,7 @@ def main() -> None:
     reps = args.reps or (1 if args.quick else 3)
     import distributed  # noqa: F401  (imported once, outside the timings)
 
-    from vfo_py import sweep
+    from vfo_py import parallel
 
     for backend in BACKENDS.values():  # untimed: page cache, first LocalCluster
         _sweep(6, args.duration, backend)
@@ -69,13 +69,10 @@ def main() -> None:
             if name == "pool_2":
                 rep[name] = steady_rate(_sweep(small, args.duration, BACKENDS[name]), _sweep(runs, args.duration, BACKENDS[name]))
                 continue
-            client = sweep._dask_client(scheduler=None, workers=2)
-            try:
+            with parallel.dask_client(dask_local=2) as client:
                 on_cluster = {"scheduler": client.scheduler.address}
                 _sweep(6, args.duration, on_cluster)  # untimed: the workers import vfo_py
                 rep[name] = steady_rate(_sweep(small, args.duration, on_cluster), _sweep(runs, args.duration, on_cluster))
-            finally:
-                client.close()
         fresh = _sweep(small, args.duration, BACKENDS["dask_local_2"])  # the whole --dask-local call
         rep["dask_local_2"]["fixed_s"] = fresh["s"] - small / rep["dask_local_2"]["runs_per_s"]
         rep["dask_local_2"]["fresh_small_s"] = fresh["s"]
