@@ -1,7 +1,7 @@
 """Compares every number of two Markdown reports to 3 significant digits, e.g. `make demo`'s
-results/report.md before and after a numerics change (issue 13: "report figures unchanged to 3
-digits"). Lines are matched by their key: a table row by its text cells, any other line by its
-text with the numbers taken out; numbers are compared in order.
+results/report.md before and after a numerics change (the report's figures must agree to 3
+digits). Lines are matched by their key: a table row by its text cells, any other line by its text
+with the numbers taken out; numbers are compared in order.
 
     python tools/compare_reports.py OLD.md NEW.md
 

@@ -1,4 +1,4 @@
-"""Soak run (issue 12): vfo-robot-sim --lockstep --speed 0 and vfo-station for a wall-clock
+"""Soak run: vfo-robot-sim --lockstep --speed 0 and vfo-station for a wall-clock
 duration in a private network namespace (``unshare -n``, ``lo`` only, 224.0.0.0/4 routed to it,
 ttl=0: no packet leaves the namespace), reporting per window the frames, the NaN count (non-finite
 commands or status errors seen, plus the station's own nonfinite_commands counter), the error RMS

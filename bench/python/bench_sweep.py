@@ -1,4 +1,4 @@
-"""The process pool's parallel efficiency (issue 13: 2 workers should reach ≥ 90 % of twice the
+"""The process pool's parallel efficiency (the goal: 2 workers reach ≥ 90 % of twice the
 single-worker rate): runs of the 90 s paper experiment (seeds × grounds A, B × four k1; --duration
 for shorter runs) on one worker and on two, and the 200-run sweep's wall time on 2 processes and
 on 2 threads.

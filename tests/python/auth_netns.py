@@ -1,4 +1,4 @@
-"""Scenarios of the authenticated-LCM and robot-safety tests (issue 12), run like lcm_netns.py's:
+"""Scenarios of the authenticated-LCM and robot-safety tests, run like lcm_netns.py's:
 ``run_scenario(name, out_dir)`` re-executes this file under ``unshare -n`` and the scenario,
 inside the private namespace (its ``lo`` only), writes ``result.json``. The programs, the
 listener and the namespace set-up are lcm_netns.py's.
@@ -38,7 +38,7 @@ def _station_command(command: int) -> bytes:
 
 
 def _spoofed_wheel_command(k: int) -> bytes:
-    """The issue's spoofed MTV3_WHEEL_CMD: (80, −80) rad/s."""
+    """A spoofed MTV3_WHEEL_CMD: (80, −80) rad/s."""
     import vfo_lcm
 
     c = vfo_lcm.mtv3_wheel_cmd_t()
@@ -49,7 +49,7 @@ def _spoofed_wheel_command(k: int) -> bytes:
 
 def _lockstep_run(out: Path, tag: str, key: Path | None, *, attack: bool) -> dict[str, Any]:
     """Station + lock-step robot (4 s of the circle at 4x) on the defaults, `key` for both (None:
-    plain LCM); the listener keeps every message. With `attack`, a stranger publishes the issue's
+    plain LCM); the listener keeps every message. With `attack`, a stranger publishes forged
     messages throughout: unauthenticated STOP and COMPENSATION_OFF, the same sealed with another
     key, altered (bad tag) and cut short, spoofed (80, −80) wheel commands at 200 Hz, and replays
     of the robot's own sealed frames. Returns what was injected and the listener's events."""

@@ -86,7 +86,7 @@ def test_programs_print_their_version(program) -> None:
     ],
 )
 def test_paper_with_a_bad_ground_or_config_draws_nothing_and_writes_nothing(tmp_path: Path, args, words) -> None:
-    # Issues 11/12: `vfo paper --ground D` drew half a progress bar before the error and left an
+    # `vfo paper --ground D` once drew half a progress bar before the error and left an
     # empty output directory.
     (tmp_path / "bad.toml").write_text("[controller]\nk1 = -1\n", encoding="utf-8")
     args = [str(tmp_path / "bad.toml") if a == "BAD" else a for a in args]

@@ -114,7 +114,7 @@ def test_bad_values_are_rejected_naming_the_parameter(text, parameter):
         vfo_py._core.parse_experiment_config(text)
 
 
-# Issue 12, "accepted silently": values each component's own check (> 0, finite) let through,
+# "Accepted silently": values each component's own check (> 0, finite) let through,
 # caught by the key's plausibility range (config_fields.hpp) with the key, the value and the range.
 @pytest.mark.parametrize(
     "text, key, value, bounds",
@@ -149,7 +149,7 @@ def test_implausible_values_are_rejected_naming_key_value_and_range(text, key, v
     ("LcmConfig", "watchdog_timeout", 1e-9, "LcmConfig.watchdog_timeout: 1e-09 is outside the plausible range"),
 ])
 def test_parameter_structs_reject_implausible_values_at_construction(name, field, bad, message):
-    """`CircleParams(speed=1e308)` passed (issue 12) and then gave zero commands for ever."""
+    """`CircleParams(speed=1e308)` passed once and then gave zero commands for ever."""
     cls = getattr(vfo_py._core, name)
     with pytest.raises(ValueError, match=re.escape(message)):
         cls(**{field: bad})

@@ -1,4 +1,4 @@
-"""Authenticated LCM and robot-side safety (issue 12): the Python envelope (vfo_py.lcm_auth), the
+"""Authenticated LCM and robot-side safety: the Python envelope (vfo_py.lcm_auth), the
 readers and publishers that use it, and — over real LCM in a private network namespace
 (auth_netns.py) — the station and the simulated robot with a key: the same commands bit for bit as
 without, a stranger's messages rejected and counted, the replay of the authenticated log, the

@@ -1,5 +1,5 @@
 """vfo-station and vfo-robot-sim refuse bad command-line and TOML values before they open LCM
-(issue 12, faults 5 and 6 and the CLI values): exit code 2, one line on stderr naming the value,
+(malformed channels, an overflowing clock, the CLI values): exit code 2, one line on stderr naming the value,
 nothing written. Every run uses memq:// (no network) and is stopped by a timeout if it starts."""
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ def _assert_refused(res: subprocess.CompletedProcess[str], *words: str) -> None:
 @pytest.mark.parametrize(
     ("args", "words"),
     [
-        # Fault 5: an invalid regex segfaulted; a channel both published and subscribed self-loops.
+        # An invalid regex once segfaulted; a channel both published and subscribed self-loops.
         (["--vision-channel", "["], ["vision_channel", "not a valid LCM channel pattern"]),
         (["--station-command-channel", "(x"], ["station_command_channel"]),
         (["--status-channel", "VISION_POSE"], ["matches status_channel"]),
@@ -60,7 +60,7 @@ def test_station_refuses_bad_channel_and_guard_in_the_toml(tmp_path: Path) -> No
 @pytest.mark.parametrize(
     ("args", "toml", "words"),
     [
-        # Fault 6: the utime overflowed; dt = 1e-12 spun at 100 % and ignored SIGINT.
+        # The utime once overflowed; dt = 1e-12 spun at 100 % and ignored SIGINT.
         (["--start-utime", "9223372036854775807"], None, ["RobotSimParams.start_utime"]),
         ([], "[robot]\ndt = 1e-12\n", ["Mtv3Params.dt", "[1e-05, 0.001]"]),
         (["--command-channel", ".*"], None, ["matches vision_channel"]),

@@ -1,4 +1,4 @@
-"""Cross-host network faults (issue 12): vfo-station and a real-time vfo-robot-sim in two network
+"""Cross-host network faults: vfo-station and a real-time vfo-robot-sim in two network
 namespaces joined through a third (vfo_py.netns.two_hosts), the link impaired by the userspace
 relay vfo_py.netem (this kernel has no sch_netem; where `tc qdisc … netem` works, netem on a
 direct veth pair is used instead). Tracking stays within a stated bound at 5 % loss and

@@ -1,4 +1,4 @@
-"""Real-time mode of vfo-station (issue 11): --realtime locks memory, runs SCHED_FIFO at
+"""Real-time mode of vfo-station: --realtime locks memory, runs SCHED_FIFO at
 --rt-priority and pins to --cpu, and tracks; a process that may not do so prints one line per
 refused step and tracks all the same. Bad values are refused before anything starts."""
 

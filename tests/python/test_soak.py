@@ -1,4 +1,4 @@
-"""60 s soak (issue 12): vfo-robot-sim --lockstep --speed 0 against vfo-station in a private
+"""60 s soak: vfo-robot-sim --lockstep --speed 0 against vfo-station in a private
 network namespace (tools/soak.py; `make soak` runs the 1 h version). The station must keep up
 without a non-finite command or status error, and neither program may grow: the resident set
 after a 10 s warm-up may grow by less than 1 MB over the remaining 50 s."""

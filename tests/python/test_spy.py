@@ -1,4 +1,4 @@
-"""lcm-spy's Java types (issue 11): the jar built from lcm_types/*.lcm decodes what Python
+"""lcm-spy's Java types: the jar built from lcm_types/*.lcm decodes what Python
 publishes, field for field; `vfo spy` puts it on lcm-spy's classpath and says what is missing."""
 
 from __future__ import annotations
