@@ -1,6 +1,7 @@
 """A parameter study: the Table 1 experiment (OFF/ON/OFF/ON in 20 s intervals) over a grid of the
 VFO gain k1 and the ground, printing RMS ‖e*‖ with the compensator OFF and ON and their ratio.
-Any configuration key (``vfo config keys``) can be a grid axis.
+Any configuration key (``vfo config keys``) can be a grid axis; for large grids in parallel (a
+process pool or Dask) use ``vfo sweep`` or :func:`vfo_py.parallel.map_parallel`.
 
     python examples/parameter_study.py
 """
@@ -12,8 +13,9 @@ import itertools
 import numpy as np
 
 from vfo_py import experiment
+from vfo_py.kinds import PAPER_GROUNDS
 
-GRID = {"controller.k1": [1.0, 2.0, 4.0], "ground": ["A", "B", "C"]}
+GRID = {"controller.k1": [1.0, 2.0, 4.0], "ground": list(PAPER_GROUNDS)}  # grounds A, B, C
 
 
 def rms_on_off(trace) -> tuple[float, float]:
