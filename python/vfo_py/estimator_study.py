@@ -114,7 +114,7 @@ def run_study(*, seeds: int = 10, workers: int = 2,
                 jobs[("robust", g, k, name)] = (g, 1, k, ov)
             jobs[("lemniscate", g, k)] = (g, 1, k, {"trajectory.type": "lemniscate"})
     outcomes = map_parallel(_run, [(job,) for job in jobs.values()], workers=workers, progress=progress or False,
-                            describe=lambda i: "estimator study")
+                            describe=lambda i: "estimator study", keep_partial=False)
     results: dict[tuple, tuple] = dict(zip(jobs, outcomes))
     out: dict[str, Any] = {"seeds": seeds, "by_seed": {}, "robust": {}, "robust_rms": {}, "lemniscate": {},
                            "kinematic": {}, "lost": []}

@@ -102,7 +102,7 @@ def _paper_jobs(ground: str, config: Any, seed: int | None) -> list[dict[str, An
 def _run_many(jobs: list[dict[str, Any]], progress: Callable[[int, int, str], None] | None = None) -> list[Trace]:
     # Threads: a Trace stays in this process (no pickling), and the runs spend their time in C++.
     return map_parallel(_run_job, [(job,) for job in jobs], workers=2, executor="thread", progress=progress or False,
-                        describe=lambda i: jobs[i]["label"])
+                        describe=lambda i: jobs[i]["label"], keep_partial=False)
 
 
 def _run_job(job: Mapping[str, Any]) -> Trace:

@@ -202,6 +202,7 @@ def map_parallel(
     label: str = "runs",
     describe: Callable[[int], str] | None = None,
     failures: list[tuple[int, str]] | None = None,
+    keep_partial: bool = True,
 ) -> list[Any]:
     """``[fn(*a) for a in args]`` across a pool, in the order of ``args`` whatever order the
     workers finish in. ``progress``: True draws a progress bar on stderr, a callable is called
@@ -214,7 +215,9 @@ def map_parallel(
     at most :data:`IN_FLIGHT_PER_WORKER` tasks per worker submitted at a time. Results stream back
     as each chunk finishes. With ``failures`` a call that raises leaves None in its place and
     ``(index, message)`` is appended, the others continue; without it the first error is raised.
-    On Ctrl-C the calls not yet finished are cancelled and their places stay None.
+    On Ctrl-C the calls not yet finished are cancelled and their places stay None (with
+    ``keep_partial`` False the KeyboardInterrupt is raised again once they are cancelled: for
+    callers that need every result).
     """
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
@@ -254,7 +257,8 @@ def map_parallel(
             if report is not None:
                 report(done, len(args), describe(chunk[-1]) if describe else "")
     except KeyboardInterrupt:
-        pass
+        if not keep_partial:
+            raise
     finally:
         stream.close()  # cancels the pending tasks
         if bar is not None:

@@ -154,6 +154,17 @@ def test_ctrl_c_keeps_the_finished_chunks(monkeypatch):
     assert all(out[i] == i * i for i in kept)
 
 
+
+def test_ctrl_c_is_raised_again_when_every_result_is_needed(monkeypatch):
+    monkeypatch.setitem(parallel.TASK_SECONDS, "pool", 10.0)
+
+    def interrupt(i: int) -> str:
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        parallel.map_parallel(_square, [(i,) for i in range(400)], workers=2, executor="thread", describe=interrupt,
+                              keep_partial=False)
+
 def _config_text(seed: int, ground: str, lines: int = 300) -> str:
     body = [f"key_{i} = {i * 0.25!r}" for i in range(lines)]
     return "\n".join(["[experiment]", f"seed = {seed}", "[ground]", f"preset = {ground!r}", *body]) + "\n"
