@@ -1,7 +1,8 @@
 """The ``vfo`` console program: a thin argparse layer over :mod:`vfo_py.paper`,
 :mod:`vfo_py.experiment`, :mod:`vfo_py.plots`, :mod:`vfo_py.config`, :mod:`vfo_py.tune`,
 :mod:`vfo_py.compare`, :mod:`vfo_py.replay`, :mod:`vfo_py.sweep`, :mod:`vfo_py.view`,
-:mod:`vfo_py.station_command` and :mod:`vfo_py.spy`. No logic lives here. Bad input (a missing file, a bad key) is one line on stderr and exit status 2."""
+:mod:`vfo_py.station_command` and :mod:`vfo_py.spy`. No logic lives here. Bad input (a missing
+file, a bad key) is one line on stderr and exit status 2."""
 
 from __future__ import annotations
 

@@ -31,9 +31,9 @@ _ROLE_TEXT = {"vision": "vision frames", "command": "wheel commands", "status": 
 def add_lcm_arguments(parser: argparse.ArgumentParser, *, channels: Sequence[str] = (), from_config: bool = False,
                       url: bool = True, key_file: str | None = "authenticated LCM: only messages sealed with this key",
                       aliases: Mapping[str, str] | None = None) -> None:
-    """Declares ``--url`` (unless ``url`` is False: a command that reads a log), ``--key-file`` (unless ``key_file`` is None; its value is the help
-    text) and ``--<role>-channel`` for each role of ``channels`` (dest ``ch_<role>``; read them
-    back with :func:`channels_from`).
+    """Declares ``--url`` (unless ``url`` is False: a command that reads a log), ``--key-file``
+    (unless ``key_file`` is None; its value is the help text) and ``--<role>-channel`` for each
+    role of ``channels`` (dest ``ch_<role>``; read them back with :func:`channels_from`).
 
     Args:
         from_config: the defaults are None, meaning "the config's ``[lcm]`` value" (for commands
@@ -46,20 +46,22 @@ def add_lcm_arguments(parser: argparse.ArgumentParser, *, channels: Sequence[str
     unknown = [r for r in [*channels, *(aliases or {}).values()] if r not in DEFAULT_CHANNELS]
     if unknown:
         raise ValueError(f"unknown LCM channel role(s) {unknown} (expected some of {list(DEFAULT_CHANNELS)})")
-    fallback = "the config's [lcm] {}" if from_config else "{}"
+
+    def default_text(key: str, builtin: str) -> str:
+        return f"default: the config's [lcm] {key}, else {builtin}" if from_config else f"default {builtin}"
+
     if url:
-        parser.add_argument("--url", default=None if from_config else DEFAULT_URL,
-                            help=f"LCM URL (default {fallback.format('url' if from_config else DEFAULT_URL)})")
+        parser.add_argument("--url", default=None if from_config else DEFAULT_URL, metavar="URL",
+                            help=f"LCM URL ({default_text('url', DEFAULT_URL)})")
     for role in channels:
         default = DEFAULT_CHANNELS[role]
-        parser.add_argument(f"--{role.replace('_', '-')}-channel", dest=f"ch_{role}",
+        parser.add_argument(f"--{role.replace('_', '-')}-channel", dest=f"ch_{role}", metavar="CHANNEL",
                             default=None if from_config else default,
-                            help=f"channel of the {_ROLE_TEXT[role]} (default "
-                                 f"{fallback.format(role + '_channel' if from_config else default)})")
+                            help=f"channel of the {_ROLE_TEXT[role]} ({default_text(role + '_channel', default)})")
     for option, role in (aliases or {}).items():
         parser.add_argument(option, dest=f"ch_{role}", default=argparse.SUPPRESS, help=argparse.SUPPRESS)
     if key_file is not None:
-        parser.add_argument("--key-file", default=None, help=key_file)
+        parser.add_argument("--key-file", default=None, metavar="FILE", help=key_file)
 
 
 def channels_from(args: argparse.Namespace, roles: Sequence[str]) -> dict[str, Any]:
