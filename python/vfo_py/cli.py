@@ -68,10 +68,7 @@ def _config(args: argparse.Namespace) -> int:
         if args.markdown:
             sys.stdout.write(config.keys_markdown())
             return 0
-        for k in config.keys():
-            where = f"  ({k.applies_to})" if k.applies_to else ""
-            unit = "" if k.unit == "-" else f" [{k.unit}]"
-            print(f"{k.key:<40} {k.type:<20} {k.default:<22}{unit} {k.meaning}{where}")
+        sys.stdout.write(config.keys_text())
         return 0
     cfg = config.load(args.config) if args.config else config.paper()
     config.apply_overrides_text(cfg, "".join(_set_line(item) for item in args.set or []))

@@ -73,6 +73,17 @@ def keys() -> list[Any]:
     return list(_core.config_keys())
 
 
+def keys_text() -> str:
+    """The key table as fixed-width text, one key a line: key, type, default, [unit], meaning and
+    (the kind it applies to) (``vfo config keys``)."""
+    lines = []
+    for k in keys():
+        where = f"  ({k.applies_to})" if k.applies_to else ""
+        unit = "" if k.unit == "-" else f" [{k.unit}]"
+        lines.append(f"{k.key:<40} {k.type:<20} {k.default:<22}{unit} {k.meaning}{where}\n")
+    return "".join(lines)
+
+
 def keys_markdown() -> str:
     """The key table as Markdown (the text of ``configs/README.md``)."""
     return _core.config_keys_markdown()
