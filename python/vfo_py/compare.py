@@ -10,9 +10,9 @@ rescaled the command. Runs go through :func:`vfo_py.parallel.map_parallel` (a pr
 :func:`aggregate` gives mean ± std over the seeds, :func:`write` the Markdown and CSV tables and one
 bar chart per ground (RMS ‖e*‖ per tracker, ON vs OFF, one panel per trajectory).
 
-Trackers (:data:`vfo_py.kinds.TRACKER_KINDS`, cpp/include/vfo/control/tracker.hpp): ``vfo`` the paper's law, ``ramsete``
-(WPILib), ``ltv`` (WPILib's LTV unicycle LQR), ``kanayama`` (Kanayama et al. 1990), ``dfl``
-(Oriolo, De Luca, Vendittelli 2002). Kanayama's law needs u2t > 0 and is not expected to track the
+Trackers (every kind of :data:`vfo_py.kinds.TRACKER_KINDS`, cpp/include/vfo/control/tracker.hpp):
+``vfo`` the paper's law, ``ramsete`` (WPILib), ``ltv`` (WPILib's LTV unicycle LQR), ``kanayama``
+(Kanayama et al. 1990), ``dfl`` (Oriolo, De Luca, Vendittelli 2002). Kanayama's law needs u2t > 0 and is not expected to track the
 backward circle.
 """
 

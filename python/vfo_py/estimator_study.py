@@ -70,9 +70,9 @@ def _run(job: tuple[str, int, str, Mapping[str, Any]]) -> tuple[float, float, fl
 
 def kinematic_residual(*, kind: str, skid: str, seconds: float = 30.0, seed: int = 7) -> float:
     """RMS ‖e*‖ [m] over the last 10 s on the kinematic plant (2) with noisy 64 Hz vision (the
-    pose filter's σy) and full compensation. `skid`: "constant" (:data:`vfo_py.kinematic.CONSTANT_SKID_SLIP`,
-    world frame) or "per-lap" (lateral 0.1 sin(ω_lap t) m/s in the robot frame)."""
-
+    pose filter's σy) and full compensation. `skid`: "constant"
+    (:data:`vfo_py.kinematic.CONSTANT_SKID_SLIP`, world frame) or "per-lap" (lateral
+    0.1 sin(ω_lap t) m/s in the robot frame)."""
     circle = _core.CircleTrajectory()
     lap = _core.CircleParams().speed / _core.CircleParams().radius  # [rad/s]
 
@@ -217,4 +217,3 @@ def write_figure(study: Mapping[str, Any], path: str | Path) -> Path:
         fig.savefig(tmp, dpi=110, format=Path(path).suffix.lstrip(".") or "png")
     plt.close(fig)
     return path
-
