@@ -12,8 +12,8 @@ bar chart per ground (RMS ‖e*‖ per tracker, ON vs OFF, one panel per traject
 
 Trackers (every kind of :data:`vfo_py.kinds.TRACKER_KINDS`, cpp/include/vfo/control/tracker.hpp):
 ``vfo`` the paper's law, ``ramsete`` (WPILib), ``ltv`` (WPILib's LTV unicycle LQR), ``kanayama``
-(Kanayama et al. 1990), ``dfl`` (Oriolo, De Luca, Vendittelli 2002). Kanayama's law needs u2t > 0 and is not expected to track the
-backward circle.
+(Kanayama et al. 1990), ``dfl`` (Oriolo, De Luca, Vendittelli 2002). Kanayama's law needs u2t > 0
+and is not expected to track the backward circle.
 """
 
 from __future__ import annotations
