@@ -6,7 +6,8 @@ tested or moved without the other.
 
 Not edges: imports under ``if TYPE_CHECKING:`` (annotations only, never run) and the implicit import
 of a submodule's parent package (a package's ``__init__`` importing its own submodules is no
-cycle). ``importlib.import_module`` with a computed name cannot be read and is not an edge.
+cycle). ``importlib.import_module`` with a computed name cannot be read and is not an edge. The
+compiled ``_core`` is a module without imports (a leaf).
 """
 
 from __future__ import annotations
@@ -58,9 +59,16 @@ def _imports(tree: ast.AST) -> list[tuple[int, str, list[str]]]:
     return found
 
 
+def _extensions(root: Path) -> set[str]:
+    """Compiled modules of the package (``_core*.so``, or its ``.pyi`` stub): imported, no source."""
+    return {".".join([*p.parent.relative_to(root.parent).parts, p.name.split(".")[0]])
+            for pattern in ("*.so", "*.pyi") for p in root.rglob(pattern)}
+
+
 def _edges(root: Path) -> dict[str, dict[str, int]]:
     """Module → {imported module of the package: line of the first such import}."""
     modules = _modules(root)
+    known = set(modules) | _extensions(root)
     package = root.name
     graph: dict[str, dict[str, int]] = {name: {} for name in modules}
     for name, path in modules.items():
@@ -73,7 +81,7 @@ def _edges(root: Path) -> dict[str, dict[str, int]]:
             if module != package and not module.startswith(package + "."):
                 continue
             # `from a import b`: b is the module a.b when there is one, else a name of a.
-            targets = [f"{module}.{n}" if f"{module}.{n}" in modules else module for n in names] or [module]
+            targets = [f"{module}.{n}" if f"{module}.{n}" in known else module for n in names] or [module]
             for target in targets:
                 if target in modules and target != name:
                     graph[name].setdefault(target, line)
@@ -124,6 +132,7 @@ def _describe(root: Path, cycle: list[str]) -> str:
 
 def test_the_package_has_no_import_cycle() -> None:
     assert len(_modules(PACKAGE)) > 20  # the walk found the package's modules
+    assert "vfo_py._core" in _extensions(PACKAGE)
     cycles = find_cycles(PACKAGE)
     assert not cycles, "import cycles: " + " | ".join(_describe(PACKAGE, c) for c in cycles)
 
@@ -147,6 +156,17 @@ def test_a_cycle_through_a_function_level_import_is_found(tmp_path: Path) -> Non
     })
     assert find_cycles(root) == [["pkg.cli", "pkg.demo"]]
     assert "pkg.cli imports pkg.demo (line 2)" in _describe(root, ["pkg.cli", "pkg.demo"])
+
+
+def test_a_compiled_module_is_a_leaf_not_the_package(tmp_path: Path) -> None:
+    # `from pkg import _core` names the extension, not pkg/__init__.py (which imports a module here).
+    root = _package(tmp_path, {
+        "__init__.py": "from pkg._core import *\nfrom pkg import tools\n",
+        "_core.pyi": "def f() -> int: ...\n",
+        "tools.py": "from pkg import _core\n",
+    })
+    assert find_cycles(root) == []
+    assert _edges(root) == {"pkg": {"pkg.tools": 2}, "pkg.tools": {}}
 
 
 def test_cycles_through_relative_imports_and_subpackages_are_found(tmp_path: Path) -> None:
