@@ -67,6 +67,15 @@ def test_several_grounds_share_a_recording_under_prefixes(trace, tmp_path: Path)
     assert "/A/error/e_norm" in chunks and "/B/control/u2" in chunks and "/error/e_norm" not in chunks
 
 
+def test_write_traces_puts_each_ground_under_its_prefix_and_one_trace_under_none(trace, tmp_path: Path) -> None:
+    # `vfo paper --all-grounds --rerun` writes one recording of every ground's Table 1 run.
+    both = _chunks(view.write_traces({"A": trace, "C": trace}, tmp_path / "grounds.rrd"))
+    assert "/A/error/e_norm" in both and "/C/path/robot" in both and "/error/e_norm" not in both
+    np.testing.assert_array_equal(_times(both["/C/error/e_norm"]), _times(both["/A/error/e_norm"]))
+    one = _chunks(view.write_traces({"A": trace}, tmp_path / "one.rrd"))
+    assert "/error/e_norm" in one and not any(e.startswith("/A/") for e in one)
+
+
 def _frame(k: int, x: float, y: float, theta: float) -> bytes:
     return vision_frame(k, theta=theta, x=x, y=y).encode()
 
