@@ -13,11 +13,9 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from vfo_py import _core
+from vfo_py.kinds import GROUND_PRESETS  # noqa: F401  (the preset names, in the C++ table's order)
 
 ExperimentConfig = _core.ExperimentConfig
-
-#: The ground presets, in order (from the C++ preset table).
-GROUND_PRESETS: tuple[str, ...] = tuple(_core.ground_preset_names())
 
 
 def loads(text: str) -> Any:
