@@ -13,11 +13,9 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from vfo_py import _core
+from vfo_py.kinds import GROUND_PRESETS  # noqa: F401  (the preset names, in the C++ table's order)
 
 ExperimentConfig = _core.ExperimentConfig
-
-#: The ground presets, in order (from the C++ preset table).
-GROUND_PRESETS: tuple[str, ...] = tuple(_core.ground_preset_names())
 
 
 def loads(text: str) -> Any:
@@ -73,6 +71,35 @@ def keys() -> list[Any]:
     return list(_core.config_keys())
 
 
+def keys_text() -> str:
+    """The key table as fixed-width text, one key a line: key, type, default, [unit], meaning and
+    (the kind it applies to) (``vfo config keys``)."""
+    lines = []
+    for k in keys():
+        where = f"  ({k.applies_to})" if k.applies_to else ""
+        unit = "" if k.unit == "-" else f" [{k.unit}]"
+        lines.append(f"{k.key:<40} {k.type:<20} {k.default:<22}{unit} {k.meaning}{where}\n")
+    return "".join(lines)
+
+
 def keys_markdown() -> str:
     """The key table as Markdown (the text of ``configs/README.md``)."""
     return _core.config_keys_markdown()
+
+
+def flat_keys(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """Nested tables as dotted keys: ``{"controller": {"k1": 2.0}}`` and ``{"controller.k1": 2.0}``
+    both give ``{"controller.k1": 2.0}`` (values that are no table kept as they are)."""
+    out: dict[str, Any] = {}
+    for key, value in table.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping):
+            out.update(flat_keys(value, f"{name}."))
+        else:
+            out[name] = value
+    return out
+
+
+def flat_values(toml_text: str) -> dict[str, Any]:
+    """Every key of a TOML text as ``section.key`` → value (the C++ reader's view, :func:`flat_keys`)."""
+    return flat_keys(_core.parse_toml(toml_text))
