@@ -15,6 +15,7 @@
 #include "vfo/control/tracker.hpp"
 #include "vfo/plant/kinematic_plant.hpp"
 #include "vfo/trajectory/trajectory.hpp"
+#include "skid_fixtures.hpp"
 
 namespace vfo {
 namespace {
@@ -101,7 +102,7 @@ TEST(BaselineTrackers, ConvergeBackwardWhereTheLawAllows) {
 // few mm: the zero-order hold over T = 1/64 s under skid (the loop's half-step prediction removes
 // most of it).
 TEST(BaselineTrackers, CompensationBeatsNoCompensationUnderConstantSkid) {
-  const Eigen::Vector3d skid(0.3, 0.05, -0.08);
+  const Eigen::Vector3d skid = test::kConstantSkidSlip;
   for (const char* kind : kTrackerKinds) {
     const TrackRun off = run(kind, false, skid, false);
     const TrackRun on = run(kind, false, skid, true);
@@ -127,7 +128,7 @@ TEST(BaselineTrackers, CorrectedReferenceRealisesTheReferenceVelocityUnderSkid) 
     const ReferenceSample r = CircleTrajectory(cp).sample(0.7);
     SkidSlip s;
     s.omega_s = 0.3;
-    s.v_s = Eigen::Vector2d(0.05, -0.08);
+    s.v_s = test::kConstantSkidSlip.tail<2>();
     const CorrectedReference c = skid_corrected_reference(r, s);
     const Eigen::Vector2d moved = c.v * Eigen::Vector2d(std::cos(c.theta), std::sin(c.theta)) + s.v_s;
     EXPECT_NEAR((moved - r.velocity()).norm(), 0.0, 1e-12) << backward;

@@ -7,12 +7,13 @@
 #include "vfo/control/vfo_controller.hpp"
 #include "vfo/plant/kinematic_plant.hpp"
 #include "vfo/trajectory/trajectory.hpp"
+#include "skid_fixtures.hpp"
 
 namespace vfo {
 namespace {
 
 // The exact skid-slip of the issue: v_s* = (0.05, −0.08) m/s, ω_s = 0.3 rad/s, constant.
-const Eigen::Vector3d kSlip(0.3, 0.05, -0.08);
+const Eigen::Vector3d kSlip = test::kConstantSkidSlip;
 
 struct ClosedLoopRun {
   double e_a0 = 0.0;                 // e_a at t = 0 [rad]

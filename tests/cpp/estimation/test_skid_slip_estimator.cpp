@@ -5,6 +5,7 @@
 
 #include "vfo/estimation/skid_slip_estimator.hpp"
 #include "vfo/plant/kinematic_plant.hpp"
+#include "skid_fixtures.hpp"
 
 namespace vfo {
 namespace {
@@ -12,7 +13,7 @@ namespace {
 // Noise-free synthetic data: a kinematic robot under constant input u and constant skid-slip
 // v_s. With all δ = 1 the estimator must return v_s (and v̇_s* = 0) once the filters converge.
 TEST(SkidSlipEstimator, RecoversConstantSkidSlipFromNoiseFreeData) {
-  const Eigen::Vector3d slip(0.3, 0.05, -0.08);
+  const Eigen::Vector3d slip = test::kConstantSkidSlip;
   KinematicPlantParams plant_params;
   plant_params.step = 1e-4;
   KinematicPlant plant(plant_params, slip);

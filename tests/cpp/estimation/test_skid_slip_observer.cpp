@@ -12,6 +12,7 @@
 #include "vfo/loop/tracking_loop.hpp"
 #include "vfo/plant/kinematic_plant.hpp"
 #include "vfo/sim/closed_loop.hpp"
+#include "skid_fixtures.hpp"
 
 namespace vfo {
 namespace {
@@ -57,7 +58,7 @@ double rms_after(const std::vector<double>& e, double t0) {
 TEST(SkidSlipObserver, ConstantSkidOnKinematicPlantLeavesUnder2mmAfter20s) {
   const auto circle = std::make_shared<CircleTrajectory>();
   const auto constant = [](double, const Eigen::Vector3d&, const Eigen::Vector2d&) {
-    return Eigen::Vector3d(0.3, 0.05, -0.08);
+    return test::kConstantSkidSlip;
   };
   const std::vector<double> on = run_kinematic(circle, constant, "observer", 30.0);
   const std::vector<double> off = run_kinematic(circle, constant, "observer", 30.0, false);
@@ -184,7 +185,7 @@ double latency_run(int latency_frames, bool known, const std::string& kind) {
   params.estimator_kind = kind;
   params.vision_latency = known ? latency_frames * kT : 0.0;
   TrackingLoop loop(circle, params);
-  KinematicPlant plant(KinematicPlantParams{}, Eigen::Vector3d(0.3, 0.05, -0.08));
+  KinematicPlant plant(KinematicPlantParams{}, test::kConstantSkidSlip);
   plant.reset(circle->sample(0.0).pose());
   std::vector<Eigen::Vector3d> exposed;
   double sum = 0.0;

@@ -7,6 +7,7 @@
 
 #include "vfo/loop/tracking_loop.hpp"
 #include "vfo/plant/kinematic_plant.hpp"
+#include "skid_fixtures.hpp"
 
 namespace vfo {
 namespace {
@@ -20,7 +21,7 @@ double rms_error_on_kinematic_plant(bool compensation, const std::string& kind =
   params.predict_half_step = kind != "paper";
   params.compensation = compensation;
   TrackingLoop loop(circle, params);
-  KinematicPlant plant(KinematicPlantParams{}, Eigen::Vector3d(0.3, 0.05, -0.08));
+  KinematicPlant plant(KinematicPlantParams{}, test::kConstantSkidSlip);
   const ReferenceSample start = circle->sample(0.0);
   plant.reset(Eigen::Vector3d(start.theta, start.x, start.y));
   const double T = 1.0 / 64.0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "vfo/plant/kinematic_plant.hpp"
+#include "skid_fixtures.hpp"
 
 namespace vfo {
 namespace {
@@ -11,7 +12,7 @@ namespace {
 // Constant u and v_s: θ(t) = θ0 + (u1 + ω_s) t; with ω = u1 + ω_s the position is
 // x = x0 + v_sx t + (u2/ω)(sin θ − sin θ0), y = y0 + v_sy t − (u2/ω)(cos θ − cos θ0).
 TEST(KinematicPlant, MatchesClosedFormSolution) {
-  const Eigen::Vector3d slip(0.3, 0.05, -0.08);
+  const Eigen::Vector3d slip = test::kConstantSkidSlip;
   KinematicPlant plant(KinematicPlantParams{}, slip);
   plant.reset(Eigen::Vector3d(0.4, 1.0, -1.0));
   plant.set_input(2.0, 0.7);
