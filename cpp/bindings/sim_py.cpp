@@ -1,3 +1,7 @@
+#include <algorithm>
+#include <string>
+#include <type_traits>
+
 #include "bindings.hpp"
 #include "vfo/sim/closed_loop.hpp"
 #include "vfo/sim/experiment.hpp"
@@ -10,14 +14,41 @@ namespace {
 // The trace as a dict of numpy arrays keyed like the .npz file of vfo_py.trace.
 py::dict trace_to_dict(ExperimentTrace& tr) {
   py::dict d;
-  tr.for_each_signal([&d](const char* name, const auto& signal) { d[name] = signal; });
+  tr.for_each_signal([&d](const char* name, const auto& signal, const char*, const char*) { d[name] = signal; });
   d["e_theta"] = Eigen::VectorXd(tr.e.col(0));
   return d;
+}
+
+// "a,b,c" as ("a", "b", "c"); "" as ().
+py::tuple split_list(const std::string& text) {
+  py::list out;
+  std::size_t start = 0;
+  while (!text.empty() && start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    out.append(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return py::tuple(out);
+}
+
+// The signal list of ExperimentTrace: (name, columns, units, components, boolean) per signal.
+py::list trace_signals() {
+  py::list out;
+  ExperimentTrace tr;
+  tr.for_each_signal([&out](const char* name, const auto& signal, const char* units, const char* components) {
+    using Scalar = typename std::decay_t<decltype(signal)>::Scalar;
+    out.append(py::make_tuple(name, static_cast<int>(signal.cols()), split_list(units), split_list(components),
+                              std::is_same_v<Scalar, bool>));
+  });
+  return out;
 }
 
 }  // namespace
 
 void bind_sim(py::module_& m) {
+  m.def("trace_signals", &trace_signals,
+        "The recorded signals of run_experiment in order: (name, columns, units, components, boolean); "
+        "units has one entry for all columns or one per column, components labels the columns of a matrix.");
   StructBinder<ScheduleParams>(m, "ScheduleParams", "Warm-up, duration and Table 1 schedule.")
       .fields_from_list()
       .validator(&validate_schedule)

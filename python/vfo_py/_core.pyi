@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AUTH_MAX_AGE_US', 'AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ClosedLoopSim', 'ClosedLoopStep', 'ConfigKey', 'CorrectedReference', 'DflController', 'DflParams', 'ESTIMATOR_KINDS', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KanayamaController', 'KanayamaParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'LtvUnicycleController', 'LtvUnicycleParams', 'Mtv3Params', 'Mtv3Plant', 'PAPER_GROUNDS', 'PI', 'PoseFilter', 'PoseFilterParams', 'RamseteController', 'RamseteParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'SkidSlipObserverParams', 'StationCore', 'StationGuardParams', 'TRACKER_KINDS', 'TRAJECTORY_TYPES', 'TrackerOutput', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'apply_overrides', 'apply_overrides_toml', 'atan2c', 'compensation_at', 'config_keys', 'config_keys_markdown', 'default_experiment_config', 'ground_preset', 'ground_preset_names', 'load_experiment_config_file', 'make_trajectory', 'paper_experiment_config', 'parse_experiment_config', 'parse_toml', 'run_experiment', 'skid_corrected_reference', 'to_toml', 'validate_config', 'wrap_angle']
+__all__: list[str] = ['AUTH_MAX_AGE_US', 'AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ClosedLoopSim', 'ClosedLoopStep', 'ConfigKey', 'CorrectedReference', 'DflController', 'DflParams', 'ESTIMATOR_KINDS', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KanayamaController', 'KanayamaParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'LtvUnicycleController', 'LtvUnicycleParams', 'Mtv3Params', 'Mtv3Plant', 'PAPER_GROUNDS', 'PI', 'PoseFilter', 'PoseFilterParams', 'RamseteController', 'RamseteParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'SkidSlipObserverParams', 'StationCore', 'StationGuardParams', 'TRACKER_KINDS', 'TRAJECTORY_TYPES', 'TrackerOutput', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'apply_overrides', 'apply_overrides_toml', 'atan2c', 'compensation_at', 'config_keys', 'config_keys_markdown', 'default_experiment_config', 'ground_preset', 'ground_preset_names', 'load_experiment_config_file', 'make_trajectory', 'paper_experiment_config', 'parse_experiment_config', 'parse_toml', 'run_experiment', 'skid_corrected_reference', 'to_toml', 'trace_signals', 'validate_config', 'wrap_angle']
 class AngleUnwrapper:
     """
     Makes a stream of wrapped angles continuous.
@@ -2723,6 +2723,10 @@ def skid_corrected_reference(reference: ReferenceSample, slip: SkidSlip) -> Corr
 def to_toml(config: ExperimentConfig) -> str:
     """
     The configuration as commented TOML that parses back to it exactly.
+    """
+def trace_signals() -> list:
+    """
+    The recorded signals of run_experiment in order: (name, columns, units, components, boolean); units has one entry for all columns or one per column, components labels the columns of a matrix.
     """
 def validate_config(config: ExperimentConfig) -> None:
     """

@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Any, Iterator, Mapping
 
 import numpy as np
 
-from vfo_py import metrics
+from vfo_py import _core, metrics
 from vfo_py.atomic import atomic_open
 from vfo_py.metrics import Interval
 
@@ -33,81 +33,49 @@ if TYPE_CHECKING:
 __all__ = ["Interval", "Trace", "REQUIRED_SIGNALS", "OPTIONAL_SIGNALS", "META_KEY", "COMPONENT_LABELS",
            "SIGNAL_UNITS", "CSV_DIGITS"]
 
+#: The signals a trace may lack (a station log records no plant truth; older traces lack the rest).
+_OPTIONAL = ("theta_a", "e_a", "wheel_speeds", "wheel_scale", "omega_s_est_raw", "v_s_est_raw",
+             "v_s_local_est_raw", "frame_valid")
+#: The core's list of recorded signals (ExperimentTrace::for_each_signal): name, columns, units,
+#: component labels, boolean.
+_CORE_SIGNALS = _core.trace_signals()
+#: e_theta is e's θ column as a scalar signal of its own (the paper's Figs. 5, 10, 15).
+_E_THETA = ("e_theta", 1, ("rad",), (), False)
+
+
+def _row(columns: int, components: tuple[str, ...]) -> tuple[int, ...]:
+    return (columns,) if components else ()
+
+
+def _signals() -> list[tuple[str, int, tuple[str, ...], tuple[str, ...], bool]]:
+    out = []
+    for signal in _CORE_SIGNALS:
+        out.append(signal)
+        if signal[0] == "e_norm":
+            out.append(_E_THETA)
+    return out
+
+
 #: Required signals and the shape of one row (() for a scalar per frame).
 REQUIRED_SIGNALS: dict[str, tuple[int, ...]] = {
-    "t": (),
-    "q": (3,),
-    "q_ref": (3,),
-    "e": (3,),
-    "e_norm": (),
-    "e_theta": (),
-    "delta_s": (),
-    "u1": (),
-    "u2": (),
-    "omega_left": (),
-    "omega_right": (),
-    "H_norm": (),
-    "omega_s_true": (),
-    "omega_s_est": (),
-    "v_s_true": (2,),
-    "v_s_est": (2,),
-    "v_s_local_true": (2,),
-    "v_s_local_est": (2,),
-    "compensation": (),
-}
+    name: _row(cols, comps) for name, cols, _, comps, _ in _signals() if name not in _OPTIONAL}
 
 #: Row shapes checked when these optional signals are present.
 OPTIONAL_SIGNALS: dict[str, tuple[int, ...]] = {
-    "theta_a": (),
-    "e_a": (),
-    "wheel_speeds": (2,),
-    "wheel_scale": (),
-    "omega_s_est_raw": (),
-    "v_s_est_raw": (2,),
-    "v_s_local_est_raw": (2,),
-    "frame_valid": (),
-}
+    name: _row(cols, comps) for name, cols, _, comps, _ in _signals() if name in _OPTIONAL}
 
 #: Boolean signals (stored as bool, written to CSV as 0/1).
-BOOL_SIGNALS = ("compensation", "frame_valid")
+BOOL_SIGNALS = tuple(name for name, _, _, _, boolean in _signals() if boolean)
 
 #: npz key holding the metadata as a JSON string.
 META_KEY = "meta_json"
 
 #: Component labels of the vector signals (columns ``q_theta``, ``v_s_est_x``, ``wheel_speeds_left``).
-COMPONENT_LABELS: dict[str, tuple[str, ...]] = {
-    "q": ("theta", "x", "y"),
-    "q_ref": ("theta", "x", "y"),
-    "e": ("theta", "x", "y"),
-    "wheel_speeds": ("left", "right"),
-    **{k: ("x", "y") for k in ("v_s_true", "v_s_est", "v_s_local_true", "v_s_local_est",
-                               "v_s_est_raw", "v_s_local_est_raw")},
-}
+COMPONENT_LABELS: dict[str, tuple[str, ...]] = {name: comps for name, _, _, comps, _ in _signals() if comps}
 
 #: Unit of every recorded signal (one per component for the poses); ``-``: dimensionless or 0/1.
 SIGNAL_UNITS: dict[str, str | tuple[str, ...]] = {
-    "t": "s",
-    "q": ("rad", "m", "m"),
-    "q_ref": ("rad", "m", "m"),
-    "e": ("rad", "m", "m"),
-    "e_norm": "m",
-    "e_theta": "rad",
-    "delta_s": "rad",
-    "u1": "rad/s",
-    "u2": "m/s",
-    "omega_left": "rad/s",
-    "omega_right": "rad/s",
-    "wheel_speeds": "rad/s",
-    "H_norm": "m/s",
-    "theta_a": "rad",
-    "e_a": "rad",
-    "compensation": "-",
-    "frame_valid": "-",
-    "wheel_scale": "-",
-    **{k: "rad/s" for k in ("omega_s_true", "omega_s_est", "omega_s_est_raw")},
-    **{k: "m/s" for k in ("v_s_true", "v_s_est", "v_s_local_true", "v_s_local_est",
-                          "v_s_est_raw", "v_s_local_est_raw")},
-}
+    name: units[0] if len(units) == 1 else units for name, _, units, _, _ in _signals()}
 
 #: Significant digits of the CSV numbers (well below the vision noise, ~1e-4 m).
 CSV_DIGITS = 9

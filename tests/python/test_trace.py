@@ -342,3 +342,20 @@ def test_summary_text(synthetic_trace):
     assert "[20, 40)" in rows[1] and " ON " in rows[1] and "0.0200" in rows[1]
     assert "[0, 20)" in rows[0] and "OFF" in rows[0] and "0.0500" in rows[0]
     assert "OFF/ON RMS ratio 2.50" in text
+
+
+def test_signal_tables_come_from_the_core_list_and_describe_every_recorded_column():
+    from vfo_py import _core, experiment
+    from vfo_py.trace import COMPONENT_LABELS, OPTIONAL_SIGNALS, SIGNAL_UNITS
+
+    names = [s[0] for s in _core.trace_signals()]
+    assert set(names) | {"e_theta"} == set(REQUIRED_SIGNALS) | set(OPTIONAL_SIGNALS)
+    tr = experiment.run(ground="A", overrides={"experiment.duration": 1.0, "experiment.warmup": 0.0})
+    for name in names:
+        data = tr[name]
+        columns = 1 if data.ndim == 1 else data.shape[1]
+        units = SIGNAL_UNITS[name]
+        assert isinstance(units, str) or len(units) == columns, name
+        assert len(COMPONENT_LABELS.get(name, ("",))) == columns, name
+    assert SIGNAL_UNITS["q"] == ("rad", "m", "m") and SIGNAL_UNITS["v_s_est"] == "m/s"
+    assert COMPONENT_LABELS["wheel_speeds"] == ("left", "right")

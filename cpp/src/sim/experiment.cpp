@@ -24,7 +24,7 @@ void reset_plant_at_start(Mtv3Plant& plant, const Trajectory& trajectory,
 namespace {
 
 void resize(ExperimentTrace& tr, Eigen::Index n) {
-  tr.for_each_signal([n](const char*, auto& signal) { signal.resize(n, signal.cols()); });
+  tr.for_each_signal([n](const char*, auto& signal, const char*, const char*) { signal.resize(n, signal.cols()); });
 }
 
 }  // namespace

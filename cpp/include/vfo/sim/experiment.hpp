@@ -47,19 +47,22 @@ struct ExperimentTrace {
   Eigen::Matrix<bool, Eigen::Dynamic, 1> frame_valid;   ///< the camera delivered a valid frame
   FrameCounters counters{};        ///< the loop's counts at the end
 
-  /// The one list of recorded signals: f(name, matrix) for each, in this order (the names of
-  /// vfo_py.trace and of the .npz/.csv files).
+  /// The one list of recorded signals: f(name, matrix, units, components) for each, in this
+  /// order (the names of vfo_py.trace and of the .npz/.csv files). `units`: one unit for every
+  /// column ("m/s") or one per column ("rad,m,m"), "-" for none; `components`: the column labels
+  /// of a matrix ("theta,x,y"), "" for one column.
   template <typename F> void for_each_signal(F&& f) {
-    f("t", t); f("q", q); f("q_ref", q_ref); f("e", e); f("e_norm", e_norm);
-    f("delta_s", delta_s); f("u1", u1); f("u2", u2); f("omega_left", omega_left);
-    f("omega_right", omega_right); f("wheel_speeds", wheel_speeds); f("wheel_scale", wheel_scale);
-    f("H_norm", H_norm);
-    f("theta_a", theta_a); f("e_a", e_a); f("omega_s_true", omega_s_true);
-    f("omega_s_est", omega_s_est); f("v_s_true", v_s_true); f("v_s_est", v_s_est);
-    f("v_s_local_true", v_s_local_true); f("v_s_local_est", v_s_local_est);
-    f("omega_s_est_raw", omega_s_est_raw); f("v_s_est_raw", v_s_est_raw);
-    f("v_s_local_est_raw", v_s_local_est_raw); f("compensation", compensation);
-    f("frame_valid", frame_valid);
+    f("t", t, "s", ""); f("q", q, "rad,m,m", "theta,x,y"); f("q_ref", q_ref, "rad,m,m", "theta,x,y");
+    f("e", e, "rad,m,m", "theta,x,y"); f("e_norm", e_norm, "m", ""); f("delta_s", delta_s, "rad", "");
+    f("u1", u1, "rad/s", ""); f("u2", u2, "m/s", ""); f("omega_left", omega_left, "rad/s", "");
+    f("omega_right", omega_right, "rad/s", ""); f("wheel_speeds", wheel_speeds, "rad/s", "left,right");
+    f("wheel_scale", wheel_scale, "-", ""); f("H_norm", H_norm, "m/s", ""); f("theta_a", theta_a, "rad", "");
+    f("e_a", e_a, "rad", ""); f("omega_s_true", omega_s_true, "rad/s", "");
+    f("omega_s_est", omega_s_est, "rad/s", ""); f("v_s_true", v_s_true, "m/s", "x,y");
+    f("v_s_est", v_s_est, "m/s", "x,y"); f("v_s_local_true", v_s_local_true, "m/s", "x,y");
+    f("v_s_local_est", v_s_local_est, "m/s", "x,y"); f("omega_s_est_raw", omega_s_est_raw, "rad/s", "");
+    f("v_s_est_raw", v_s_est_raw, "m/s", "x,y"); f("v_s_local_est_raw", v_s_local_est_raw, "m/s", "x,y");
+    f("compensation", compensation, "-", ""); f("frame_valid", frame_valid, "-", "");
   }
 };
 
