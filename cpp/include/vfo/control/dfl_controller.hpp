@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// Dynamic feedback linearisation with skid feed-forward (corrected_reference.hpp).
+
+#include <Eigen/Core>
+
+#include "vfo/control/corrected_reference.hpp"
+
+namespace vfo {
+
+/// Gains of the dynamic feedback linearisation (per output axis, poles of s² + kd s + kp).
+struct DflParams {
+  double kp = 2.0;          ///< proportional gain kp > 0 on the position error [1/s²]
+  double kd = 3.0;          ///< derivative gain kd > 0 on the velocity error [1/s]
+  /// |ξ| below this is replaced by ±min_speed in the division by ξ (the singularity ξ = 0) [m/s]
+  double min_speed = 0.05;
+  double period = 1.0 / 64.0;  ///< integration period T > 0 of ξ: the camera's frame period [s]
+};
+
+/// Dynamic feedback linearisation (Oriolo, De Luca, Vendittelli, IEEE TCST 2002): an integrator
+/// on the speed, u2 = ξ, makes the output y = (x, y) flat with ÿ = ξ̇ g(θ) + ξ θ̇ g⊥(θ) + v̇_s.
+/// The law asks ÿ = r with r = ẇ + kp (p_t − p) + kd (w − ξ g(θ)), w = q̇_t* − v̂_s*,
+/// ẇ = q̈_t* − v̇̂_s*(ξ) (so ẏ − v̂_s = ξ g is matched to w: skid feed-forward on velocity and
+/// acceleration), and solves ξ̇ = r·g(θ), θ̇ = r·g⊥(θ)/ξ, u1 = θ̇ − ω̂_s, u2 = ξ; then ξ += T ξ̇.
+/// Singularity: |ξ| ≤ min_speed divides by ±min_speed instead (sign of ξ, else of u2t) and
+/// flags singular. The first call (and after reset) sets ξ = w·g(θ), the feed-forward speed on the
+/// robot's heading (±min_speed if smaller). Tracks forward and backward (ξ keeps its sign).
+class DflController {
+ public:
+  /// @throws std::invalid_argument if a gain, min_speed or the period is not finite and > 0.
+  explicit DflController(const DflParams& params = {});
+  TrackerOutput compute(const ReferenceSample& ref, const Eigen::Vector3d& q,
+                        const SkidSlip& slip = {}) noexcept;
+  void reset() noexcept { has_xi_ = false; xi_ = 0.0; }
+  /// The integrator state ξ after the last call [m/s].
+  double xi() const { return xi_; }
+  const DflParams& params() const { return params_; }
+
+ private:
+  DflParams params_;
+  bool has_xi_ = false;
+  double xi_ = 0.0;  // [m/s]
+};
+
+}  // namespace vfo
