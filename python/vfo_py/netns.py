@@ -14,7 +14,7 @@ multicast group is routed only to the namespace's own links.
       10.77.1.1/24         10.77.1.2      10.77.2.2         10.77.2.1/24
 
   The wire namespace is the calling process' own; a userspace relay there
-  (:mod:`vfo_py.netem`) forwards the multicast datagrams between vs1 and vr1 with delay, jitter,
+  (:mod:`vfo_py.netrelay`) forwards the multicast datagrams between vs1 and vr1 with delay, jitter,
   loss, reordering or a cut link. Where the kernel has ``sch_netem``, :func:`two_hosts` with
   ``direct=True`` joins the two namespaces by one veth pair instead and ``tc netem`` impairs it.
 """

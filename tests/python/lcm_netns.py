@@ -5,7 +5,7 @@ lcm-logplayer as separate processes talking UDP multicast inside a private netwo
 namespace's ``lo`` is brought up and 224.0.0.0/4 routed to it, so no packet can leave the host
 (the URL also has ttl=0). The two-host scenarios (``netfault_*``) instead build the station and
 robot namespaces of :func:`vfo_py.netns.two_hosts` inside it, joined through the impairment relay
-(:mod:`vfo_py.netem`) or ``tc netem``. The scenario writes ``result.json`` into ``out_dir``. If
+(:mod:`vfo_py.netrelay`) or ``tc netem``. The scenario writes ``result.json`` into ``out_dir``. If
 the namespace cannot be created the call raises: these tests must fail loudly, never skip.
 """
 
@@ -440,7 +440,7 @@ def _scenario_netfault(out: Path) -> dict[str, Any]:
             netns.apply_netem(hosts.station, hosts.station_if, spec)
             netns.apply_netem(hosts.robot, hosts.robot_if, spec)
         else:
-            relay = subprocess.Popen([sys.executable, "-m", "vfo_py.netem", "--a", hosts.wire_station_if,
+            relay = subprocess.Popen([sys.executable, "-m", "vfo_py.netrelay", "--a", hosts.wire_station_if,
                                       "--b", hosts.wire_robot_if, "--delay", str(params["delay"]),
                                       "--jitter", str(params["jitter"]), "--loss", str(params["loss"]),
                                       "--seed", str(params["seed"])],
@@ -507,7 +507,7 @@ def _scenario_netfault_path(out: Path) -> dict[str, Any]:
     params = json.loads((out / "params.json").read_text(encoding="utf-8"))
     hosts = netns.two_hosts()
     try:
-        relay = subprocess.Popen([sys.executable, "-m", "vfo_py.netem", "--a", "vs1", "--b", "vr1",
+        relay = subprocess.Popen([sys.executable, "-m", "vfo_py.netrelay", "--a", "vs1", "--b", "vr1",
                                   "--delay", str(params["delay"]), "--jitter", str(params["jitter"]),
                                   "--loss", str(params["loss"]), "--reorder", str(params["reorder"]),
                                   "--seed", str(params["seed"])],

@@ -1,6 +1,6 @@
 """Cross-host network faults: vfo-station and a real-time vfo-robot-sim in two network
 namespaces joined through a third (vfo_py.netns.two_hosts), the link impaired by the userspace
-relay vfo_py.netem (this kernel has no sch_netem; where `tc qdisc … netem` works, netem on a
+relay vfo_py.netrelay (this kernel has no sch_netem; where `tc qdisc … netem` works, netem on a
 direct veth pair is used instead). Tracking stays within a stated bound at 5 % loss and
 10 ms ± 5 ms delay each way, and when the link is cut the robot's board watchdog stops its wheels
 and the station trips into FAULT, both within the 100 ms timeout (plus the polling periods).
@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from vfo_py import netns
-from vfo_py.netem import Impairment
+from vfo_py.netrelay import Impairment
 
 sys.path.insert(0, str(Path(__file__).parent))
 import lcm_netns  # noqa: E402

@@ -1,50 +1,26 @@
 #pragma once
 /// @file
-/// A second skid-slip estimator kind (`[estimator] kind = "observer"`): an extended-state
-/// observer on model (2) (ADRC-style, Han 2009; Łakomy & Madoński for the VFO law) whose
-/// disturbance states are a *skid-slip model* learned online, written as a Kalman filter.
+/// The skid-slip estimator kind "observer": an extended-state observer on model (2)
+/// (ADRC-style, Han 2009; Łakomy & Madoński for the VFO law) whose disturbance states are a
+/// skid-slip model learned online, written as two linear Kalman filters (heading: 1 + 3 states;
+/// position: 2 + 6 + 2; Joseph-form update, LDLT solve) measured by the vision pose.
 ///
-/// Why not (29)–(33) at full strength: v̂_s = ẑ_v − G(q)u⁻ charges to skid-slip everything that
-/// makes the filtered velocity differ from the commanded one — the wheel loops' lag and, above
-/// all, the Kalman filter's lag — and fed back at full strength this closes a loop that behaves
-/// like an integrator on (u_nominal − u_delivered) whose phase the filter lag erodes: δ < 1 only
-/// weakens it. Here (i) the pose innovations drive the disturbance states, no differentiated
-/// signal enters; (ii) the skid-slip is modelled, not just tracked: a creep friction law makes
-/// the skid grow with the force the ground must supply, so in the robot frame
-///     [ω_s, v_sx^l, v_sy^l]ᵀ = Θ φ(t),  φ = [1, a_lat, a_lon]ᵀ,
-/// with a_lat = u1t u2t and a_lon = u̇2t the reference's lateral and longitudinal accelerations
-/// (known in advance), and Θ (3 × 3) slowly varying coefficients. On the paper's grounds the
-/// lateral skid is ≈ 96 % (A) / 89 % (C) explained by a_lat alone on a lemniscate (R², open
-/// loop). The compensation then follows the trajectory's demand without lag, and transients
-/// the model cannot explain (friction patches that saturate the grip, where compensating would
-/// only demand force the ground does not have) are left to the feedback.
+/// Why: (29)–(33) charge to skid-slip every difference between the filtered and the commanded
+/// velocity (wheel-loop and filter lag too); fed back at full strength that closes a lagging
+/// integrator loop, which the cautious δ < 1 only weakens. Here the pose innovations drive the
+/// disturbance states (no differentiated signal), and the skid is modelled as growing with the
+/// force the ground must supply: in the robot frame [ω_s, v_sx^l, v_sy^l]ᵀ = Θ φ(t),
+/// φ = [1, a_lat, a_lon]ᵀ with the reference's accelerations a_lat = u1t u2t, a_lon = u̇2t (known
+/// ahead, so the compensation follows the trajectory's demand without lag), Θ slowly varying.
 ///
-/// Model between two frames (interval T, applied u⁻ = [u1, u2] held by the station, φ̄ the mean
-/// of the two frames' φ, θ̄ the midpoint heading):
+/// Model between two frames (interval T, applied u⁻ held, φ̄ the mean of the two frames' φ, θ̄ the
+/// midpoint heading; g a world-frame drift, e.g. a sloped floor):
 ///   θ⁺ = θ + T (u1 + φ̄ᵀ Θ_ω) + w_θ,
 ///   p⁺ = p + T u2 sinc(Δθ/2) [cos θ̄, sin θ̄]ᵀ + T R(θ̄) [φ̄ᵀΘ_x; φ̄ᵀΘ_y] + T g + w_p,
-///   Θ⁺ = Θ + w_Θ,  g⁺ = g + w_g (random walks),
-/// where g is a drift fixed in the world frame (a sloped floor, a conveyor: what model (2) calls
-/// a constant v_s*); on a curved path it is told apart from the robot-frame skid by the rotation.
-/// Two linear Kalman filters (heading: 1 + 3 states; position: 2 + 6 + 2 states; Joseph-form
-/// update, LDLT solve) measured by the vision pose with the pose filter's σy. Their noises are
-/// physical rates, the same for every robot and ground: position_noise (how far the robot may
-/// move unexplained by the model per √s: skid transients, lag), skid_rate and
-/// coefficient_rate (how fast the skid level and its dependence on acceleration may drift).
-///
-/// Closed loop (observer + VFO law): with Θ φ exact, the VFO errors obey ė = −kp e and
-/// ė_a = −k1 e_a (section 3). The filters are linear with bounded, time-varying input matrices;
-/// their error dynamics are stable (uniform observability of p, θ; Θ observable along the
-/// excited directions of φ) and driven only by model mismatch. Unlike (29)–(33) the estimate
-/// contains no term proportional to the current velocity error, so it cannot close the
-/// positive loop above; the remaining coupling is through the skid's dependence on the
-/// compensation itself (more inward steering → more lateral force → more skid when the grip
-/// saturates), whose loop gain is the estimator bandwidth over the ground's: the noise ratio
-/// position_noise / skid_rate sets the effective bandwidth (≈ 2–4 rad/s by default), well below
-/// the ≈ 10–30 rad/s at which the measured error starts to grow on the slippery ground C.
-///
-/// Outputs: ω̂_s, v̂_s* = R(θ̂) v̂_s^l and v̇_s* ≈ θ̂' J v̂_s* (J = [[0, −1], [1, 0]]). There is no
-/// cautious coefficient: the estimate is used as is.
+///   Θ⁺ = Θ + w_Θ,  g⁺ = g + w_g.
+/// The noises are physical rates, the same for every robot and ground; position_noise / skid_rate
+/// sets the bandwidth (≈ 2–4 rad/s), well below the ≈ 10–30 rad/s at which the error grows on C.
+/// Outputs ω̂_s, v̂_s* = R(θ̂) v̂_s^l, v̇_s* ≈ θ̂' J v̂_s*, used without a cautious coefficient.
 
 #include <Eigen/Core>
 

@@ -9,7 +9,7 @@ datagrams overtaking an earlier one are counted as reordered. While the link is 
 (SIGUSR1 toggles it, or ``cuts``), everything is dropped. All randomness comes from one seeded
 generator, so a run's decisions depend only on the seed and the arrival order.
 
-    python -m vfo_py.netem --a vs1 --b vr1 --delay 0.010 --jitter 0.005 --loss 0.05 --seed 1
+    python -m vfo_py.netrelay --a vs1 --b vr1 --delay 0.010 --jitter 0.005 --loss 0.05 --seed 1
 
 runs until SIGINT/SIGTERM, then prints its counts as one JSON line (:meth:`Relay.run` returns
 them). :class:`Impairment` is the pure decision part, unit-tested without sockets.
@@ -217,7 +217,7 @@ def _cut(text: str) -> tuple[float, float]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m vfo_py.netem", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m vfo_py.netrelay", description=__doc__.splitlines()[0])
     parser.add_argument("--a", required=True, help="interface of one side (e.g. vs1)")
     parser.add_argument("--b", required=True, help="interface of the other side (e.g. vr1)")
     parser.add_argument("--delay", type=float, default=0.0, help="one-way delay [s]")
@@ -232,7 +232,7 @@ def main(argv: list[str] | None = None) -> int:
         relay = Relay(args.a, args.b, delay=args.delay, jitter=args.jitter, loss=args.loss,
                       reorder=args.reorder, seed=args.seed, cuts=args.cut)
     except (ValueError, OSError) as e:
-        print(f"netem relay: {e}", file=sys.stderr)
+        print(f"netrelay: {e}", file=sys.stderr)
         return 2
     signal.signal(signal.SIGINT, lambda *_: relay.stop())
     signal.signal(signal.SIGTERM, lambda *_: relay.stop())
