@@ -166,7 +166,7 @@ def _targets(cpp: dict[str, dict[str, float]], py: dict[str, dict[str, Any]], lc
     ]
 
 
-# Issue 13's speed targets as ratios measured in one run: each figure against a floor timed beside
+# The speed targets as ratios measured in one run: each figure against a floor timed beside
 # it (bench/cpp/bench_floors.cpp; the single-worker rate; the process pool), and the plant and the
 # experiment against the same benchmarks of a reference build of the code before (--before-bench).
 BEFORE_FILTER = "VfoLaw|Mtv3Plant_advance|PaperExperiment|TrackingLoop_step"
@@ -246,7 +246,7 @@ def _ratios_markdown(ratios: list[dict[str, Any]], before_bench: str | None, cpu
     def ratio(r: dict[str, Any]) -> str:
         return f"{r['ratio'] * 100:.0f} %" if "%" in r["target"] else f"{r['ratio']:.2f}×"
 
-    lines = ["", "## Speed ratios (issue 13)", "",
+    lines = ["", "## Speed ratios", "",
              f"CPU: {cpu_name}. Each figure and its floor are measured in this one run, side by side; C++ times are "
              "CPU-time medians (the machine is shared: CPU time moves less than wall time with the load), the sweeps "
              "steady-state throughputs (runs/s from a small and a large sweep on the same backend, so start-up and "
@@ -362,7 +362,7 @@ def _lcm_markdown(lcm: dict[str, Any]) -> list[str]:
 
 
 def _lcm_rtt_ratios(bin_dir: Path, peer: Path, echo: Path, quick: bool) -> tuple[list[dict[str, Any]], dict[str, Any]]:
-    """Issue 13's LCM row: the station's round trip (robot side: vfo_lcm_peer) against a bare LCM
+    """The LCM row: the station's round trip (robot side: vfo_lcm_peer) against a bare LCM
     echo on the same URL and message sizes (bench/lcm/run_lcm.py --rtt-only); ratio rows and the
     raw result."""
     missing = [str(x) for x in (bin_dir / "vfo-station", peer, echo) if not x.is_file()]

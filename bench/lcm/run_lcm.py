@@ -16,7 +16,7 @@ same set-up as tests/python/lcm_netns.py).
    wakes, at the same priority: the machine's own scheduling stalls, which bound every p99 below.
 3. Confirmation: ``--duration`` s (60) at 1 kHz (the target) and at the best rate of the sweep; if
    that misses a frame, the next lower rate of the sweep, and so on.
-4. Round trip against its floor (``--echo``, issue 13): vfo_lcm_peer at ``--rtt-rate`` against
+4. Round trip against its floor (``--echo``): vfo_lcm_peer at ``--rtt-rate`` against
    (a) bench/lcm/vfo_lcm_echo, a bare LCM peer that answers each frame with a wheel command of the
    station's size and nothing else, and (b) vfo-station; both at normal priority, then both
    real-time (the echo under chrt -f 50, the station with --realtime --rt-priority 50, the peer

@@ -1,4 +1,4 @@
-// RobotSimCore's robot-side safety (issue 12): set-points clamped to [wheels] omega_max, non-finite
+// RobotSimCore's robot-side safety: set-points clamped to [wheels] omega_max, non-finite
 // ones rejected, and the station's status as a heartbeat whose loss stops the wheels.
 
 #include <gtest/gtest.h>

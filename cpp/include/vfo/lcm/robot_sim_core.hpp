@@ -5,7 +5,7 @@
 /// command watchdog + lock-step bookkeeping + counters + conversion between the plant and the
 /// LCM messages (vfo_lcm). vfo-robot-sim only moves bytes, reads the clock and paces.
 ///
-/// Robot-side safety (issue 12): a set-point beyond the loop's [wheels] omega_max is clamped to
+/// Robot-side safety: a set-point beyond the loop's [wheels] omega_max is clamped to
 /// ±omega_max (counted), a non-finite one is rejected (counted). The station's status messages
 /// are its heartbeat: once one has arrived, no further one for heartbeat_timeout (checked by
 /// check_watchdog() and waiting()) stops the wheels (heartbeat_losses counts it) and commands are
