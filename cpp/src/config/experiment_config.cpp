@@ -129,13 +129,23 @@ class Reader {
     return n;
   }
 
+  // A key of another trajectory or tracker kind is named with the kinds it belongs to.
+  [[noreturn]] static void unknown_key(const std::string& path) {
+    std::vector<std::string> kinds;
+    for (const ConfigKey& k : config_keys()) {
+      if (k.key == path && !k.applies_to.empty()) kinds.push_back(k.applies_to);
+    }
+    if (kinds.empty()) bad_key(path, "unknown key");
+    bad_key(path, "not a key of the selected kind: it belongs to " + join_choices(kinds));
+  }
+
   void check_known(const toml::table& t, const std::string& prefix) const {
     for (auto&& [k, node] : t) {
       const std::string path = (prefix.empty() ? "" : prefix + ".") + std::string(k.str());
       if (known_tables_.count(path) && node.is_table()) {
         check_known(*node.as_table(), path);
       } else if (!known_keys_.count(path)) {
-        bad_key(path, "unknown key");
+        unknown_key(path);
       }
     }
   }

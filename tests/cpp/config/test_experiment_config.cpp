@@ -38,7 +38,7 @@ TEST(ExperimentConfig, BadKeysAndValuesAreNamed) {
   EXPECT_EQ(error_of("[filter.speed]\nsigma_y = 1.0\n"), "config key 'filter.speed': unknown key");
   EXPECT_EQ(error_of("filter = 1\n"), "config key 'filter': expected a table");
   EXPECT_EQ(error_of("[trajectory]\ntype = 'line'\nradius = 0.3\n"),
-            "config key 'trajectory.radius': unknown key");
+            "config key 'trajectory.radius': not a key of the selected kind: it belongs to type = circle");
   EXPECT_NE(error_of("[trajectory]\ntype = 'spiral'\n").find("trajectory.type"), std::string::npos);
   EXPECT_NE(error_of("[ground]\npreset = 'Z'\n").find("ground.preset"), std::string::npos);
   EXPECT_NE(error_of("[experiment]\nstart = 'flying'\n").find("start"), std::string::npos);
@@ -211,6 +211,36 @@ TEST(ExperimentConfig, RejectsDeepNestingBeforeParsing) {
   // Ordinary nesting still parses: a comment with brackets, a dotted key, a header.
   EXPECT_NO_THROW(parse_experiment_config("trajectory.type = \"circle\" # [[[\n"
                                           "[controller]\nk1 = 2.5\n"));
+}
+
+}  // namespace
+}  // namespace vfo
+
+namespace vfo {
+namespace {
+
+TEST(ExperimentConfig, AKeyOfAnotherKindNamesTheKindsItBelongsTo) {
+  try {
+    parse_experiment_config("[trajectory]\nsize = 0.5\n");
+    FAIL() << "a lemniscate key on a circle was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("config key 'trajectory.size': not a key of the selected kind: it "
+                                          "belongs to type = lemniscate"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    parse_experiment_config("[controller]\nzeta = 0.5\n");
+    FAIL() << "a RAMSETE gain on the VFO law was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("belongs to kind = ramsete"), std::string::npos) << e.what();
+  }
+  try {
+    parse_experiment_config("[controller]\nk9 = 0.5\n");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'controller.k9': unknown key"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
