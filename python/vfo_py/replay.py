@@ -164,30 +164,59 @@ def _read_events(path: Path) -> tuple[list[tuple[str, bytes]], bool]:
     every header is checked against the file's size before anything is read (lcm.EventLog
     trusts the lengths: a crafted 0x7fffffff data length crashed it).
 
+    An event that claims more bytes than the file holds is a truncated last event only if no
+    event follows it: when the next event (its number one more) starts inside the claimed
+    bytes, the length field is corrupt.
+
+    Raises:
         ValueError: a corrupt log (no sync word where an event must start, a channel length
-        beyond LCM's, a channel name that is not text), naming the byte offset.
+            beyond LCM's, a channel name that is not text, a bad length in the middle of the
+            log), naming the byte offset.
     """
     data = path.read_bytes()
     events: list[tuple[str, bytes]] = []
     pos, size, head = 0, len(data), _EVENT_HEADER.size
+    previous = None  # (offset, channel length, data length) of the event before pos
     while pos < size:
         if size - pos < head:
             return events, True
-        sync, _, _, channel_len, data_len = _EVENT_HEADER.unpack_from(data, pos)
+        sync, number, _, channel_len, data_len = _EVENT_HEADER.unpack_from(data, pos)
         if sync != _EVENT_SYNC:
-            raise ValueError(f"{path}: not an LCM log, or corrupt at byte {pos}: no event sync word there")
+            after = ("" if previous is None else
+                     f" (the event at byte {previous[0]} claims {previous[1]} channel and {previous[2]} data bytes)")
+            raise ValueError(f"{path}: not an LCM log, or corrupt at byte {pos}: no event sync word there{after}")
         if channel_len > _MAX_CHANNEL:
             raise ValueError(f"{path}: corrupt LCM log at byte {pos}: channel length {channel_len}")
         end = pos + head + channel_len + data_len
-        if end > size:  # cut off: the header claims more than the file holds
+        if end > size:  # the header claims more than the file holds: cut off, or a bad length
+            following = _next_event(data, pos + head, number + 1)
+            if following is not None:
+                raise ValueError(f"{path}: corrupt LCM log at byte {pos}: the event there claims {data_len} data "
+                                 f"bytes, past the end of the file, yet event {number + 1} starts at byte {following}")
             return events, True
         try:
             channel = data[pos + head:pos + head + channel_len].decode("ascii")
         except UnicodeDecodeError:
             raise ValueError(f"{path}: corrupt LCM log at byte {pos}: the channel name is not text") from None
         events.append((channel, data[pos + head + channel_len:end]))
+        previous = (pos, channel_len, data_len)
         pos = end
     return events, False
+
+
+_SYNC_BYTES = _EVENT_SYNC.to_bytes(4, "big")
+
+
+def _next_event(data: bytes, start: int, number: int) -> int | None:
+    """Offset of the first whole event numbered ``number`` at or after ``start`` (None: none)."""
+    head = _EVENT_HEADER.size
+    pos = data.find(_SYNC_BYTES, start)
+    while pos >= 0 and len(data) - pos >= head:
+        _, n, _, channel_len, data_len = _EVENT_HEADER.unpack_from(data, pos)
+        if n == number and channel_len <= _MAX_CHANNEL and pos + head + channel_len + data_len <= len(data):
+            return pos
+        pos = data.find(_SYNC_BYTES, pos + 1)
+    return None
 
 
 _decode = lcm_messages.decode
@@ -229,27 +258,30 @@ def _authenticate(events: list[tuple[str, bytes]], ch: dict[str, str], key_file:
     return kept, dict(verifier.counts)
 
 
-def _segment_runs(events: list[tuple[str, bytes]], ch: dict[str, str]) -> list[int]:
-    """Event indices where each station run begins: the first station message (command or status),
-    and every message whose counters went backwards (a restarted station counts from zero)."""
+def _decode_station_messages(events: list[tuple[str, bytes]], ch: dict[str, str]) -> list[Any]:
+    """Each event's message decoded once: a vision frame, wheel command or status (None: another
+    channel, or bytes that do not decode)."""
     import vfo_lcm
 
+    kinds = {ch["vision"]: vfo_lcm.vision_pose_t, ch["command"]: vfo_lcm.mtv3_wheel_cmd_t,
+             ch["status"]: vfo_lcm.vfo_status_t}
+    return [_decode(kinds[c], d) if c in kinds else None for c, d in events]
+
+
+def _segment_runs(events: list[tuple[str, bytes]], messages: list[Any], ch: dict[str, str]) -> list[int]:
+    """Event indices where each station run begins: the first station message (command or status),
+    and every message whose counters went backwards (a restarted station counts from zero)."""
     starts: list[int] = []
     last_cmd = last_sent = last_received = -math.inf
-    for i, (channel, data) in enumerate(events):
-        restart = False
+    for i, ((channel, _), msg) in enumerate(zip(events, messages)):
+        if msg is None:
+            continue
         if channel == ch["command"]:
-            cmd = _decode(vfo_lcm.mtv3_wheel_cmd_t, data)
-            if cmd is None:
-                continue
-            restart = cmd.sequence <= last_cmd
-            last_cmd = cmd.sequence
+            restart = msg.sequence <= last_cmd
+            last_cmd = msg.sequence
         elif channel == ch["status"]:
-            s = _decode(vfo_lcm.vfo_status_t, data)
-            if s is None:
-                continue
-            restart = s.commands_sent < last_sent or s.frames_received < last_received
-            last_sent, last_received = s.commands_sent, s.frames_received
+            restart = msg.commands_sent < last_sent or msg.frames_received < last_received
+            last_sent, last_received = msg.commands_sent, msg.frames_received
         else:
             continue
         if not starts or restart:
@@ -296,11 +328,15 @@ def replay(*, log_path: str | Path, config: str | Path | None = None,
     events, auth = _authenticate(events, ch, key_file, path)
     if not any(c == ch["status"] and _decode(vfo_lcm.vfo_status_t, d) is not None for c, d in events):
         raise ValueError(f"{path}: no {ch['status']} message decodes as vfo_status_t; not a vfo-station log")
-    starts = _segment_runs(events, ch)
+    messages = _decode_station_messages(events, ch)
+    starts = _segment_runs(events, messages, ch)
     runs = []
     for k, begin in enumerate(starts):
         end = starts[k + 1] if k + 1 < len(starts) else len(events)
-        run = _replay_run(events, begin, end, ch, config)
+        # A run's first frame is logged after the previous run began: every event is then read
+        # by at most two runs, and the replay stays linear in the log's size.
+        earliest = starts[k - 1] if k else 0
+        run = _replay_run(events, messages, (earliest, begin, end), ch, config)
         if run is not None:
             runs.append(run)
     if not runs:
@@ -310,14 +346,20 @@ def replay(*, log_path: str | Path, config: str | Path | None = None,
     return result
 
 
-def _replay_run(events: list[tuple[str, bytes]], begin: int, end: int, ch: dict[str, str],
-                config: str | Path | None) -> ReplayResult | None:
-    """Replays the run whose station messages are events[begin:end] (None: no status in it)."""
+#: The status signals of a run that answered no frame while running (shared, read-only).
+_NO_ROWS = np.zeros(0)
+_NO_ROWS.flags.writeable = False
+
+
+def _replay_run(events: list[tuple[str, bytes]], messages: list[Any], span: tuple[int, int, int],
+                ch: dict[str, str], config: str | Path | None) -> ReplayResult | None:
+    """Replays the run whose station messages are events[begin:end], ``span`` = (earliest,
+    begin, end): its first frame is looked for back to ``earliest``. None: no status in the run."""
     import vfo_lcm
 
-    decoded_status = [(i, _decode(vfo_lcm.vfo_status_t, events[i][1])) for i in range(begin, end)
-                      if events[i][0] == ch["status"]]
-    decoded_status = [(i, s) for i, s in decoded_status if s is not None]
+    earliest, begin, end = span
+    decoded_status = [(i, messages[i]) for i in range(begin, end)
+                      if events[i][0] == ch["status"] and messages[i] is not None]
     if not decoded_status:
         return None
     first_status = decoded_status[0][1]
@@ -326,17 +368,14 @@ def _replay_run(events: list[tuple[str, bytes]], begin: int, end: int, ch: dict[
     feed_from = begin
     first_vision = None
     for i in range(begin, end):
-        if events[i][0] != ch["command"]:
+        cmd = messages[i]
+        if events[i][0] != ch["command"] or cmd is None or cmd.frame_sequence < 0:
             continue
-        cmd = _decode(vfo_lcm.mtv3_wheel_cmd_t, events[i][1])
-        if cmd is None or cmd.frame_sequence < 0:
-            continue
-        for j in range(i - 1, -1, -1):
-            if events[j][0] == ch["vision"]:
-                f = _decode(vfo_lcm.vision_pose_t, events[j][1])
-                if f is not None and (f.sequence, f.utime) == (cmd.frame_sequence, cmd.utime):
-                    first_vision = j
-                    break
+        for j in range(i - 1, earliest - 1, -1):
+            f = messages[j]
+            if events[j][0] == ch["vision"] and f is not None and (f.sequence, f.utime) == (cmd.frame_sequence, cmd.utime):
+                first_vision = j
+                break
         break
     if first_vision is not None:
         feed_from = min(begin, first_vision)
@@ -365,7 +404,7 @@ def _replay_run(events: list[tuple[str, bytes]], begin: int, end: int, ch: dict[
         elif channel == ch["station_command"]:
             core.handle_station_command(data)
         elif channel == ch["command"] and i >= begin:
-            cmd = _decode(vfo_lcm.mtv3_wheel_cmd_t, data)
+            cmd = messages[i]
             if cmd is None:
                 continue
             if cmd.frame_sequence < 0 and cmd.source == vfo_lcm.mtv3_wheel_cmd_t.SOURCE_WATCHDOG:
@@ -391,7 +430,8 @@ def _replay_run(events: list[tuple[str, bytes]], begin: int, end: int, ch: dict[
     fault = vfo_lcm.vfo_status_t.STATE_FAULT
     watchdog_trips = sum(1 for (_, a), (_, b) in zip([(0, None)] + decoded_status, decoded_status)
                          if b.state == fault and (a is None or a.state != fault))
-    signals = {name: np.array([getattr(s, name) for s in rows], dtype=float) for name in _STATUS_FIELDS}
+    signals = ({name: np.array([getattr(s, name) for s in rows], dtype=float) for name in _STATUS_FIELDS} if rows
+               else dict.fromkeys(_STATUS_FIELDS, _NO_ROWS))
     latencies = [s.last_latency for s in rows if s.last_latency > 0.0]
     return ReplayResult(
         frames=frames,

@@ -8,6 +8,7 @@ from __future__ import annotations
 import struct
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import lcm
@@ -82,6 +83,89 @@ def test_crafted_and_corrupt_logs_are_refused_or_reported_never_a_crash(tmp_path
     # vision_frames (vfo tune's input) reads through the same reader.
     t, pose, valid = replay.vision_frames(log_path=huge)
     assert len(t) == 200 and int(valid.sum()) == 196
+
+
+def _event_offsets(data: bytes) -> list[int]:
+    """Byte offsets of the events of an LCM log, walked from the header lengths (lcm/eventlog.c)."""
+    offsets, pos = [], 0
+    while pos < len(data):
+        offsets.append(pos)
+        _, _, _, channel_len, data_len = struct.unpack_from(">IqqII", data, pos)
+        pos += struct.calcsize(">IqqII") + channel_len + data_len
+    return offsets
+
+
+def test_a_bad_length_in_the_middle_of_a_log_is_corruption_at_its_offset_not_a_truncation(tmp_path: Path) -> None:
+    path = tmp_path / "run.lcmlog"
+    _write_station_log(path)
+    good = path.read_bytes()
+    offsets = _event_offsets(good)
+    middle = offsets[len(offsets) // 2]
+    # The data length (the header's last field, bytes 24..28) of one event in the middle, past
+    # the end of the file: the events after it are still there, so this is no cut-off end.
+    bad = bytearray(good)
+    struct.pack_into(">I", bad, middle + 24, 0x7FFFFFFF)
+    corrupt = tmp_path / "corrupt.lcmlog"
+    corrupt.write_bytes(bytes(bad))
+    with pytest.raises(ValueError, match=rf"corrupt LCM log at byte {middle}: .*event \d+ starts at byte "
+                                         rf"{offsets[len(offsets) // 2 + 1]}"):
+        replay.replay(log_path=corrupt)
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, "-m", "vfo_py", "replay", str(corrupt), "--out", str(out)],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2 and proc.stderr.count("\n") == 1, proc.stderr
+    assert f"corrupt LCM log at byte {middle}" in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
+    assert not out.exists()
+    # A length a little too long runs into the next event: no sync word there, and the message
+    # names the event whose length led there.
+    struct.pack_into(">I", bad, middle + 24, struct.unpack_from(">I", good, middle + 24)[0] + 3)
+    corrupt.write_bytes(bytes(bad))
+    with pytest.raises(ValueError, match=rf"corrupt at byte {offsets[len(offsets) // 2 + 1] + 3}: no event sync "
+                                         rf"word there \(the event at byte {middle} claims"):
+        replay.replay(log_path=corrupt)
+    # The same huge length on the last event is a logger cut off mid-write: reported, replayed.
+    bad = bytearray(good)
+    struct.pack_into(">I", bad, offsets[-1] + 24, 0x7FFFFFFF)
+    corrupt.write_bytes(bytes(bad))
+    r = replay.replay(log_path=corrupt)
+    assert r.truncated and r.exact and "truncated" in r.summary(), r.summary()
+
+
+def _write_many_runs(path: Path, runs: int) -> None:
+    """A crafted log of ``runs`` station runs of one command and one status each: every command
+    has sequence 0 (a restarted station) and claims to answer the log's one vision frame, at its
+    start, so a search for a run's first frame that is not bounded walks back to the start."""
+    status = _core.StationCore.from_config().status_bytes()
+    frame = vfo_lcm.vision_pose_t()
+    frame.utime, frame.sequence, frame.valid = 10**15, 1, 1
+    cmd = vfo_lcm.mtv3_wheel_cmd_t()
+    cmd.utime, cmd.sequence, cmd.frame_sequence = frame.utime, 0, frame.sequence
+    chunks, number = [], 0
+
+    def event(channel: str, data: bytes) -> None:
+        nonlocal number
+        chunks.append(struct.pack(">IqqII", 0xEDA1DA01, number, number, len(channel), len(data))
+                      + channel.encode() + data)
+        number += 1
+
+    event(CH["vision"], frame.encode())
+    for _ in range(runs):
+        event(CH["command"], cmd.encode())
+        event(CH["status"], status)
+    path.write_bytes(b"".join(chunks))
+
+
+def test_replay_is_linear_in_the_number_of_runs_in_a_log(tmp_path: Path) -> None:
+    # 20k runs (40k events, 14 MB) took more than 120 s when each run searched the whole log
+    # before it for its first frame; linear, it is about 2.5 s on one core.
+    path = tmp_path / "runs.lcmlog"
+    _write_many_runs(path, 20_000)
+    start = time.perf_counter()
+    r = replay.replay(log_path=path)
+    elapsed = time.perf_counter() - start
+    assert len(r.runs) == 20_000 and not r.truncated
+    assert r.runs[0].frames == 1 and all(run.frames == 0 for run in r.runs[2:])  # only the first sees the frame
+    assert elapsed < 5.0, f"replay of 20k runs took {elapsed:.1f} s"
 
 
 def test_every_cut_of_every_vfo_message_decodes_to_none_never_raises(tmp_path: Path) -> None:
