@@ -95,10 +95,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run_args(args: argparse.Namespace) -> int:
     """Starts lcm-spy (or prints its command line); its exit status. Missing pieces: one line, 2."""
-    url = args.url if args.url is not None else _default_url(args.config)
+    from vfo_py.lcm_options import check_url
+
     try:
+        url = check_url(args.url if args.url is not None else _default_url(args.config))
         cmd = spy_command(url=url, java=args.java)
-    except SpyError as err:
+    except (SpyError, ValueError) as err:
         print(f"vfo spy: error: {err}", file=sys.stderr)
         return 2
     if args.print_command:

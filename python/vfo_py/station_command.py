@@ -45,7 +45,7 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from vfo_py import _core, lcm_messages
-from vfo_py.lcm_options import DEFAULT_CHANNELS, DEFAULT_URL, add_lcm_arguments
+from vfo_py.lcm_options import DEFAULT_CHANNELS, DEFAULT_URL, add_lcm_arguments, open_lcm, resolve
 
 __all__ = ["COMMANDS", "DEFAULT_URL", "encode", "publish", "Schedule", "ScheduleResult", "run_schedule", "main_cmd",
            "main_schedule"]
@@ -92,15 +92,21 @@ def publish(*, command: str | int, url: str = DEFAULT_URL, channel: str = DEFAUL
     given).
 
     Raises:
-        ValueError: a bad key file.
+        ValueError: a bad key file; LCM cannot open ``url``.
     """
-    import lcm
-
     from vfo_py import lcm_auth
 
     key = lcm_auth.key_from(key_file)
     data = encode(command)
-    lcm.LCM(url).publish(channel, lcm_auth.Signer(key).seal(channel, data) if key else data)
+    _publish(open_lcm(url), channel, lcm_auth.Signer(key).seal(channel, data) if key else data, url)
+
+
+def _publish(lc: Any, channel: str, data: bytes, url: str) -> None:
+    """``lc.publish``; a send that fails (an OSError of the socket) becomes a ValueError."""
+    try:
+        lc.publish(channel, data)
+    except OSError as err:
+        raise ValueError(f"cannot publish on {channel} at --url '{url}' ({err.strerror or err})") from None
 
 
 class Schedule:
@@ -204,10 +210,8 @@ def run_schedule(*, config: Any, url: str | None = None, station_command_channel
         key_file: authenticated LCM (default: the config's ``[lcm] key_file``; empty: off).
     Raises:
         TimeoutError: no status from the station within ``start_timeout``.
-        ValueError: a bad key file.
+        ValueError: a bad key file; LCM cannot open ``url``.
     """
-    import lcm
-
     import vfo_lcm
 
     from vfo_py import lcm_auth
@@ -222,11 +226,11 @@ def run_schedule(*, config: Any, url: str | None = None, station_command_channel
     key = lcm_auth.key_from(key_file or config.lcm.key_file)
     signer = lcm_auth.Signer(key) if key else None
     verifier = lcm_auth.Verifier(key) if key else None
-    lc = lcm.LCM(url)
+    lc = open_lcm(url)
 
     def send(command: str) -> None:
         data = encode(command)
-        lc.publish(cmd_ch, signer.seal(cmd_ch, data) if signer else data)
+        _publish(lc, cmd_ch, signer.seal(cmd_ch, data) if signer else data, url)
 
     status_ch = status_channel or config.lcm.status_channel
     seen = {"alive": False, "initial_sent": False}
@@ -281,11 +285,13 @@ def add_cmd_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run_cmd(args: argparse.Namespace) -> int:
     try:
-        publish(command=args.command, url=args.url, channel=args.ch_station_command, key_file=args.key_file)
+        lcm = resolve(args, ("station_command",))
+        channel = lcm.channels["station_command"]
+        publish(command=args.command, url=lcm.url, channel=channel, key_file=lcm.key_file)
     except ValueError as err:
         print(f"vfo cmd: error: {err}", file=sys.stderr)
         return 2
-    print(f"sent {args.command} on {args.ch_station_command}")
+    print(f"sent {args.command} on {channel}")
     return 0
 
 
@@ -304,10 +310,11 @@ def run_schedule_args(args: argparse.Namespace) -> int:
 
     cfg = config_io.load(args.config)
     try:
-        result = run_schedule(config=cfg, url=args.url, station_command_channel=args.ch_station_command,
-                              status_channel=args.ch_status, stop_at_end=not args.no_stop,
+        lcm = resolve(args, ("station_command", "status"), lcm=cfg.lcm)
+        result = run_schedule(config=cfg, url=lcm.url, station_command_channel=lcm.channels["station_command"],
+                              status_channel=lcm.channels["status"], stop_at_end=not args.no_stop,
                               start_timeout=args.start_timeout,
-                              started=lambda: print("station started", flush=True), key_file=args.key_file)
+                              started=lambda: print("station started", flush=True), key_file=lcm.key_file)
     except TimeoutError as err:
         print(f"vfo schedule: error: {err}", file=sys.stderr)
         return 1

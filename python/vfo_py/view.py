@@ -38,7 +38,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from vfo_py import atomic, lcm_messages
-from vfo_py.lcm_options import DEFAULT_CHANNELS, add_lcm_arguments, channels_from
+from vfo_py.lcm_options import DEFAULT_CHANNELS, add_lcm_arguments, open_lcm, resolve
 from vfo_py.trace import Trace
 
 __all__ = ["new_recording", "close_recording", "log_trace", "write_trace", "write_traces", "LiveLogger", "run_live",
@@ -267,13 +267,15 @@ def run_live(*, url: str, recording: Any, duration: float | None = None,
              channels: dict[str, str] | None = None, key_file: str | Path | None = None) -> LiveLogger:
     """Subscribes to the station's channels on ``url`` and logs every message until
     ``duration`` seconds of wall time have passed or SIGINT/SIGTERM (then the recording is
-    flushed and complete). With ``key_file`` only authenticated messages are logged."""
-    import lcm
+    flushed and complete). With ``key_file`` only authenticated messages are logged.
 
+    Raises:
+        ValueError: a bad key file; LCM cannot open ``url``.
+    """
     from vfo_py import lcm_auth
 
     live = LiveLogger(recording, channels=channels, key=lcm_auth.key_from(key_file))
-    lc = lcm.LCM(url)
+    lc = open_lcm(url)
     for role in VIEW_ROLES:
         sub = lc.subscribe(live.channels[role], live.handle)
         sub.set_queue_capacity(4096)
@@ -324,14 +326,14 @@ def run_args(args: Any) -> int:
     from vfo_py import lcm_auth
 
     try:
-        lcm_auth.key_from(args.key_file)  # a bad key file: one line before any window opens
+        lcm = resolve(args, VIEW_ROLES)
+        lcm_auth.key_from(lcm.key_file)  # a bad key file: one line before any window opens
+        open_lcm(lcm.url)  # likewise a URL LCM cannot open
     except ValueError as err:
         print(f"vfo view: error: {err}", file=sys.stderr)
         return 2
     rec = new_recording(name="vfo-station", save=args.save, spawn=args.save is None)
-    live = run_live(url=args.url, recording=rec, duration=args.duration,
-                    channels=channels_from(args, VIEW_ROLES),
-                    key_file=args.key_file)
+    live = run_live(url=lcm.url, recording=rec, duration=args.duration, channels=lcm.channels, key_file=lcm.key_file)
     c = live.counts
     print(f"logged {c['status']} status, {c['command']} command, {c['vision']} vision messages "
           f"({c['bad']} undecodable" + (f", {c['rejected']} rejected by authentication" if args.key_file else "")
