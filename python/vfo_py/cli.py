@@ -134,6 +134,15 @@ def _tune(args: argparse.Namespace) -> int:
     return 0
 
 
+def _keygen(args: argparse.Namespace) -> int:
+    from vfo_py import lcm_auth
+
+    path = lcm_auth.write_key(args.key_file, size=args.bytes)
+    print(f"wrote a {args.bytes}-byte key to {path} (mode 0600): give it as --key-file or [lcm] key_file "
+          "to every program of the run")
+    return 0
+
+
 def _compare(args: argparse.Namespace) -> int:
     from vfo_py import compare
 
@@ -214,6 +223,11 @@ def build_parser() -> argparse.ArgumentParser:
     schedule = sub.add_parser("schedule", help="drive a --wait-start vfo-station through a config's Table 1 schedule in frame time")
     add_schedule_arguments(schedule)
     schedule.set_defaults(func=_schedule)
+
+    keygen = sub.add_parser("keygen", help="write a new key for authenticated LCM (mode 0600)")
+    keygen.add_argument("key_file", metavar="FILE", help="the new key file (never overwritten)")
+    keygen.add_argument("--bytes", type=int, default=32, metavar="N", help="key size in bytes (32 to 4096, default 32)")
+    keygen.set_defaults(func=_keygen)
 
     from vfo_py.spy import add_arguments as add_spy_arguments
 

@@ -10,15 +10,17 @@ Envelope of an n-byte LCM message (integers big-endian)::
     [32, 32 + n)     the LCM message as it is
     [32 + n, 64 + n) tag: HMAC-SHA256(key, channel ‖ 0x00 ‖ bytes [0, 32 + n))
 
-The key file holds the key as raw bytes, all of the file, 32 to 4096 bytes
-(``head -c 32 /dev/urandom > key``).
+The key file holds the key as raw bytes, all of the file, 32 to 4096 bytes, readable by its owner
+only (mode 0600 or 0400; :func:`write_key`, ``vfo keygen FILE``, makes one).
 """
 
 from __future__ import annotations
 
 import hashlib
 import hmac
+import os
 import secrets
+import stat
 import struct
 import time
 from pathlib import Path
@@ -26,7 +28,7 @@ from pathlib import Path
 from vfo_py import _core
 
 __all__ = ["MAGIC", "HEADER_SIZE", "TAG_SIZE", "OVERHEAD", "REJECTIONS", "Key", "Signer", "Verifier", "load_key",
-           "key_from", "is_sealed", "MAX_AGE_US"]
+           "key_from", "is_sealed", "write_key", "MAX_AGE_US"]
 
 MAGIC: bytes = b"VFOAUTH\x01"
 HEADER_SIZE: int = 32
@@ -51,7 +53,7 @@ class Key:
     def __init__(self, data: bytes, *, what: str = "key"):
         if not MIN_KEY_SIZE <= len(data) <= MAX_KEY_SIZE:
             raise ValueError(f"{what}: a key must have {MIN_KEY_SIZE} to {MAX_KEY_SIZE} bytes, got {len(data)} "
-                             "(make one with: head -c 32 /dev/urandom > key)")
+                             "(make one with: vfo keygen FILE)")
         self._key = bytes(data)
         self.id: bytes = hashlib.sha256(self._key).digest()[:8]
 
@@ -65,6 +67,7 @@ def load_key(path: str | Path) -> Key:
 
     Raises:
         ValueError: ``key_file '<path>': ...`` when the file is missing, not a regular file,
+            readable by group or others (a shared secret anyone on the host could read),
             unreadable, or of the wrong size.
     """
     what = f"key_file '{path}'"
@@ -75,6 +78,10 @@ def load_key(path: str | Path) -> Key:
         raise ValueError(f"{what}: no such file")
     if not p.is_file():
         raise ValueError(f"{what}: not a regular file")
+    mode = stat.S_IMODE(p.stat().st_mode)
+    if mode & 0o044:
+        raise ValueError(f"{what}: readable by group or others (mode {mode:04o}); a key must be its owner's "
+                         f"alone: chmod 600 {path}")
     if p.stat().st_size > MAX_KEY_SIZE:
         raise ValueError(f"{what}: a key must have {MIN_KEY_SIZE} to {MAX_KEY_SIZE} bytes, got {p.stat().st_size}")
     try:
@@ -82,6 +89,34 @@ def load_key(path: str | Path) -> Key:
     except OSError as err:
         raise ValueError(f"{what}: cannot read it ({err.strerror})") from None
     return Key(data, what=what)
+
+
+def write_key(path: str | Path, *, size: int = MIN_KEY_SIZE) -> Path:
+    """Writes a new random key of ``size`` bytes to a new file ``path``, mode 0600 from its
+    creation (never readable by others, whatever the umask).
+
+    Raises:
+        ValueError: ``path`` exists (a key is never overwritten), a bad ``size``, or the file
+            cannot be created.
+    """
+    if not MIN_KEY_SIZE <= size <= MAX_KEY_SIZE:
+        raise ValueError(f"a key must have {MIN_KEY_SIZE} to {MAX_KEY_SIZE} bytes, got {size}")
+    path = Path(path)
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+    except FileExistsError:
+        raise ValueError(f"key_file '{path}': exists; a key is never overwritten (remove it first)") from None
+    except OSError as err:
+        raise ValueError(f"key_file '{path}': cannot create it ({err.strerror})") from None
+    try:
+        os.fchmod(fd, 0o600)
+        os.write(fd, secrets.token_bytes(size))
+    except BaseException:
+        os.close(fd)
+        os.unlink(path)
+        raise
+    os.close(fd)
+    return path
 
 
 def is_sealed(data: bytes) -> bool:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import hashlib
 import hmac
 import json
+import stat
 import struct
 import subprocess
 import sys
@@ -29,6 +30,7 @@ KEY = bytes(range(32))
 
 def _key_file(path: Path, data: bytes = KEY) -> Path:
     path.write_bytes(data)
+    path.chmod(0o600)  # a key readable by others is refused
     return path
 
 
@@ -104,6 +106,41 @@ def test_key_file_errors_name_the_key_and_path(tmp_path: Path) -> None:
         lcm_auth.load_key(_key_file(tmp_path / "short", KEY[:31]))
     with pytest.raises(ValueError, match="not a regular file"):
         lcm_auth.load_key(tmp_path)
+
+
+@pytest.mark.parametrize("mode", [0o644, 0o640, 0o604, 0o660, 0o444])
+def test_a_key_file_readable_by_group_or_others_is_refused(tmp_path: Path, mode: int) -> None:
+    key = _key_file(tmp_path / "k")
+    key.chmod(mode)
+    with pytest.raises(ValueError, match=rf"key_file '.*k': readable by group or others \(mode {mode:04o}\).*chmod 600"):
+        lcm_auth.load_key(key)
+
+
+@pytest.mark.parametrize("mode", [0o600, 0o400])
+def test_a_key_file_of_its_owner_alone_is_accepted(tmp_path: Path, mode: int) -> None:
+    key = _key_file(tmp_path / "k")
+    key.chmod(mode)
+    assert lcm_auth.load_key(key).id == lcm_auth.Key(KEY).id
+
+
+def test_vfo_keygen_writes_a_new_key_of_mode_0600_whatever_the_umask(tmp_path: Path) -> None:
+    path = tmp_path / "run.key"
+    proc = subprocess.run(["sh", "-c", f'umask 000 && exec "$0" -m vfo_py keygen "$1"', sys.executable, str(path)],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0 and "mode 0600" in proc.stdout, proc.stderr
+    assert stat.S_IMODE(path.stat().st_mode) == 0o600
+    assert len(path.read_bytes()) == 32 and lcm_auth.load_key(path)  # as vfo::load_key reads it: >= 32 raw bytes
+    first = path.read_bytes()
+    # An existing key is never overwritten: one line, exit 2, the key as it was.
+    again = subprocess.run([sys.executable, "-m", "vfo_py", "keygen", str(path)], capture_output=True, text=True,
+                           timeout=60)
+    assert again.returncode == 2 and again.stderr.count("\n") == 1 and "exists" in again.stderr, again.stderr
+    assert path.read_bytes() == first
+    # Two keys differ (random), and a size outside LCM's envelope limits is refused.
+    assert lcm_auth.write_key(tmp_path / "other.key", size=64).read_bytes() != first
+    with pytest.raises(ValueError, match="32 to 4096 bytes, got 16"):
+        lcm_auth.write_key(tmp_path / "short.key", size=16)
+    assert not (tmp_path / "short.key").exists()
 
 
 def test_vfo_cmd_with_a_bad_key_file_is_one_line_and_exit_2(tmp_path: Path) -> None:
