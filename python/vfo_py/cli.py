@@ -2,12 +2,14 @@
 :mod:`vfo_py.experiment`, :mod:`vfo_py.plots`, :mod:`vfo_py.config`, :mod:`vfo_py.tune`,
 :mod:`vfo_py.compare`, :mod:`vfo_py.replay`, :mod:`vfo_py.sweep`, :mod:`vfo_py.view`,
 :mod:`vfo_py.station_command` and :mod:`vfo_py.spy`. No logic lives here. Bad input (a missing
-file, a bad key) is one line on stderr and exit status 2."""
+file, a bad key) is one line on stderr and exit status 2; Ctrl-C, SIGTERM and SIGHUP one line and
+128 + the signal's number (:mod:`vfo_py.signals`)."""
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 from pathlib import Path
 from typing import Sequence
@@ -238,16 +240,24 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    from vfo_py import signals
+
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
-        if argv and argv[0] in _DELEGATED:
-            module = importlib.import_module(f"vfo_py.{_DELEGATED[argv[0]]}")
-            return int(module.main(argv[1:]))
-        args = build_parser().parse_args(argv)
-        return int(args.func(args))
-    except (ValueError, OSError, ImportError) as err:
-        print(f"vfo: error: {err}", file=sys.stderr)
-        return 2
+        with signals.raised_as_interrupts():
+            try:
+                if argv and argv[0] in _DELEGATED:
+                    module = importlib.import_module(f"vfo_py.{_DELEGATED[argv[0]]}")
+                    return int(module.main(argv[1:]))
+                args = build_parser().parse_args(argv)
+                return int(args.func(args))
+            except (ValueError, OSError, ImportError) as err:
+                print(f"vfo: error: {err}", file=sys.stderr)
+                return 2
+    except KeyboardInterrupt as err:  # Ctrl-C, SIGTERM, SIGHUP: the temporaries are already removed
+        stop = err if isinstance(err, signals.Interrupted) else signals.Interrupted(signal.SIGINT)
+        print(f"vfo: {stop}, nothing more written", file=sys.stderr)
+        return stop.exit_status
 
 
 if __name__ == "__main__":

@@ -31,7 +31,7 @@ if TYPE_CHECKING:
     import pandas
 
 __all__ = ["Interval", "Trace", "REQUIRED_SIGNALS", "OPTIONAL_SIGNALS", "META_KEY", "COMPONENT_LABELS",
-           "SIGNAL_UNITS", "CSV_DIGITS"]
+           "SIGNAL_UNITS", "CSV_DIGITS", "PRODUCT_PATTERNS"]
 
 #: Required signals and the shape of one row (() for a scalar per frame).
 REQUIRED_SIGNALS: dict[str, tuple[int, ...]] = {
@@ -70,6 +70,10 @@ OPTIONAL_SIGNALS: dict[str, tuple[int, ...]] = {
 
 #: Boolean signals (stored as bool, written to CSV as 0/1).
 BOOL_SIGNALS = ("compensation", "frame_valid")
+
+#: Names of the files a run's product folder holds (:meth:`Trace.write_products`; ``vfo paper``
+#: adds its path figure and report), as glob patterns: an existing folder of only these is replaced.
+PRODUCT_PATTERNS: tuple[str, ...] = ("trace.npz", "trace.csv", "summary.txt", "fig_*.png", "report.md")
 
 #: npz key holding the metadata as a JSON string.
 META_KEY = "meta_json"
@@ -332,25 +336,35 @@ class Trace:
 
     def write_products(self, out: str | os.PathLike, *, figures: bool = True, ground: str | None = None,
                        show_warmup: bool = False, summary_extra: str = "") -> dict[str, Any]:
-        """Writes the products of a run into the folder ``out`` (created): ``trace.npz``
-        (:meth:`to_npz`), ``trace.csv`` (:meth:`to_csv`), ``summary.txt`` (:meth:`summary`, then
-        ``summary_extra`` if given) and, with ``figures``, the five time plots
-        (:func:`vfo_py.plots.write_figures`, titled with ``ground``: default the metadata's).
+        """Writes the products of a run into the folder ``out``: ``trace.npz`` (:meth:`to_npz`),
+        ``trace.csv`` (:meth:`to_csv`), ``summary.txt`` (:meth:`summary`, then ``summary_extra``
+        if given) and, with ``figures``, the five time plots (:func:`vfo_py.plots.write_figures`,
+        titled with ``ground``: default the metadata's).
+
+        The files are written into a temporary folder that then takes ``out``'s place as a whole
+        (:func:`vfo_py.atomic.atomic_directory`): ``out`` holds one run's products, all or none,
+        whatever interrupts the writing. An existing ``out`` is replaced only if it holds nothing
+        but products (:data:`PRODUCT_PATTERNS`).
 
         Returns:
             ``{"trace": path, "csv": path, "summary": path, "figures": {name: path}}`` (no
             figures: an empty dict).
+
+        Raises:
+            ValueError: ``out`` exists and holds other files, or is not a directory.
         """
         from vfo_py import atomic, plots
 
         out = Path(out)
-        out.mkdir(parents=True, exist_ok=True)
-        written: dict[str, Any] = {"trace": self.to_npz(out / "trace.npz"), "csv": self.to_csv(out / "trace.csv")}
-        text = self.summary() + "\n" + (summary_extra.rstrip("\n") + "\n" if summary_extra else "")
-        written["summary"] = atomic.write_text(out / "summary.txt", text)
-        label = str(self._meta.get("ground", "")) if ground is None else ground
-        written["figures"] = plots.write_figures(self, out, ground=label, show_warmup=show_warmup) if figures else {}
-        return written
+        with atomic.atomic_directory(out, replaces=PRODUCT_PATTERNS) as tmp:
+            self.to_npz(tmp / "trace.npz")
+            self.to_csv(tmp / "trace.csv")
+            text = self.summary() + "\n" + (summary_extra.rstrip("\n") + "\n" if summary_extra else "")
+            atomic.write_text(tmp / "summary.txt", text)
+            label = str(self._meta.get("ground", "")) if ground is None else ground
+            drawn = plots.write_figures(self, tmp, ground=label, show_warmup=show_warmup) if figures else {}
+        return {"trace": out / "trace.npz", "csv": out / "trace.csv", "summary": out / "summary.txt",
+                "figures": {name: out / path.name for name, path in drawn.items()}}
 
     def to_pandas(self) -> "pandas.DataFrame":
         """The trace as a DataFrame: one row per frame, the columns of :meth:`columns` (booleans

@@ -1,10 +1,12 @@
 """Atomic product files: vfo_py.atomic writes a temporary beside the target and
 replaces it; an error or a KeyboardInterrupt in the middle of a write leaves the previous file
-intact and no temporary behind, and SIGINT to a running `vfo run` leaves only complete files."""
+intact and no temporary behind; a run's products take their folder's place as a whole, so
+SIGTERM, SIGHUP or SIGINT to a running `vfo run` leaves its folder one run's or none."""
 
 from __future__ import annotations
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -111,47 +113,114 @@ def test_trace_figure_report_and_sweep_writers_are_atomic(tmp_path, monkeypatch)
     assert report.atomic is atomic  # report.md goes through the same helper
 
 
-def _complete(folder: Path) -> list[str]:
-    """Checks every file of a `vfo run` output folder; returns the names checked."""
+def _one_runs_products(folder: Path, names: set[str], scratch: Path) -> None:
+    """``folder`` holds exactly ``names``, every figure whole, and its table, CSV and summary are
+    those of one run: the CSV and the summary are recomputed from the npz (runs of other seeds
+    differ in every one of them)."""
     import matplotlib.image
 
-    names = []
-    for p in sorted(folder.iterdir()):
-        names.append(p.name)
-        if p.suffix == ".png":
-            assert matplotlib.image.imread(p).ndim == 3, p
-        elif p.suffix == ".npz":
-            assert len(Trace.from_npz(p)) > 0, p
-        elif p.suffix == ".csv":
-            lines = p.read_text(encoding="utf-8").splitlines()
-            assert lines and all(ln.count(",") == lines[0].count(",") for ln in lines), p
-        elif p.name == "summary.txt":
-            assert p.read_text(encoding="utf-8").endswith("\n"), p
-        else:
-            pytest.fail(f"unexpected file {p.name} (a temporary left behind?)")
-    return names
+    assert {p.name for p in folder.iterdir()} == names
+    for p in folder.glob("*.png"):
+        assert matplotlib.image.imread(p).ndim == 3, p
+    trace = Trace.from_npz(folder / "trace.npz")
+    assert trace.to_csv(scratch / "check.csv").read_bytes() == (folder / "trace.csv").read_bytes()
+    assert (folder / "summary.txt").read_text(encoding="utf-8") == trace.summary() + "\n"
 
 
-def test_sigint_during_vfo_run_leaves_only_complete_files(tmp_path):
-    """`vfo run` on a 4 s configuration, interrupted by SIGINT at several moments of its
-    writing phase (after trace.npz appears, then after each further file)."""
+def _handles_sighup(pid: int) -> bool:
+    """Whether process ``pid`` has a handler for SIGHUP (vfo's main is running: Python alone
+    leaves SIGHUP at its default), from the caught-signal mask in /proc."""
+    try:
+        status = Path(f"/proc/{pid}/status").read_text()
+    except FileNotFoundError:
+        return False
+    caught = next(line.split()[1] for line in status.splitlines() if line.startswith("SigCgt:"))
+    return bool(int(caught, 16) & (1 << (signal.SIGHUP - 1)))
+
+
+def _start_run(config: Path, out: Path, seed: int) -> tuple[subprocess.Popen, float]:
+    """``vfo run`` started; returns it once its main handles the stop signals, and that moment."""
+    proc = subprocess.Popen([sys.executable, "-m", "vfo_py", "run", str(config), "--out", str(out), "--seed", str(seed)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    end = time.monotonic() + 60
+    while not _handles_sighup(proc.pid) and proc.poll() is None and time.monotonic() < end:
+        time.sleep(0.002)
+    return proc, time.monotonic()
+
+
+def test_a_stop_signal_at_any_moment_of_vfo_run_leaves_its_folder_one_runs_or_none(tmp_path):
+    """`vfo run --out D` on a 4 s configuration, stopped by SIGTERM, SIGHUP or SIGINT at seeded
+    random moments of its run (simulation, then writing the files): never a traceback, one line
+    and 128 + the signal's number; no temporary anywhere; D absent (a first run) or complete and
+    of one run (D held another seed's run before: never a mix of two)."""
+    import random
+
     config = tmp_path / "short.toml"
     config.write_text("[experiment]\nwarmup = 0.5\nduration = 4.0\ncompensation_on = [[1.0, 3.0]]\n",
                       encoding="utf-8")
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+    reference = tmp_path / "reference"
+    proc, ready = _start_run(config, reference, seed=100)
+    _, err = proc.communicate(timeout=120)
+    span = time.monotonic() - ready  # from the handlers on to the end
+    assert proc.returncode == 0, err
+    names = {p.name for p in reference.iterdir()}
+    assert {"trace.npz", "trace.csv", "summary.txt"} < names and len(names) == 8, names
+
+    rng = random.Random(19)
+    stops = [signal.SIGTERM, signal.SIGHUP, signal.SIGINT] * 2
     interrupted = 0
-    for files_before_sigint in (1, 3, 5, 7):
-        out = tmp_path / f"out{files_before_sigint}"
-        proc = subprocess.Popen([sys.executable, "-m", "vfo_py", "run", str(config), "--out", str(out)],
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        end = time.monotonic() + 120
-        while proc.poll() is None and time.monotonic() < end:
-            done = [p for p in out.iterdir() if not p.name.endswith(".tmp")] if out.is_dir() else []
-            if len(done) >= files_before_sigint:
-                proc.send_signal(signal.SIGINT)
-                break
-            time.sleep(0.005)
-        _, err = proc.communicate(timeout=60)
-        interrupted += proc.returncode != 0
-        names = _complete(out)
-        assert "trace.npz" in names, (names, err)
-    assert interrupted >= 2, "SIGINT arrived after every run had finished: the test checked nothing"
+    for k, sig in enumerate(stops):
+        out = tmp_path / ("fresh" if k < 3 else "reference")  # D absent, then D of an earlier run
+        if k < 3 and out.exists():
+            shutil.rmtree(out)
+        proc, _ = _start_run(config, out, seed=k + 1)
+        time.sleep(rng.uniform(0.0, 0.95 * span))
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=120)
+        assert "Traceback" not in err, (sig.name, err)
+        if proc.returncode != 0:
+            interrupted += 1
+            assert proc.returncode == 128 + sig, (sig.name, proc.returncode, err)
+            assert err == f"vfo: interrupted by {sig.name}, nothing more written\n", err
+        leftovers = [str(p) for p in tmp_path.rglob("*.tmp")]
+        assert leftovers == [], (sig.name, leftovers)
+        if k < 3 and proc.returncode != 0 and not out.exists():
+            continue  # stopped before the folder took its place: none
+        _one_runs_products(out, names, scratch)
+    assert interrupted >= 4, "the signals arrived after most runs had finished: the test checked little"
+
+
+def test_an_output_folder_of_other_files_is_never_replaced(tmp_path):
+    trace = make_synthetic_trace(n=640, n_warmup=64)
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "notes.txt").write_text("my own notes\n", encoding="utf-8")
+    with pytest.raises(ValueError, match=r"holds files that are not a run's products \(notes.txt\)"):
+        trace.write_products(out, figures=False)
+    assert [p.name for p in out.iterdir()] == ["notes.txt"] and _leftovers(tmp_path) == []
+    # A folder of an earlier run's products is replaced as a whole, in its place.
+    written = trace.write_products(tmp_path / "run", figures=False)
+    (tmp_path / "run" / "fig_gone.png").write_bytes(b"an older run's figure")
+    again = trace.write_products(tmp_path / "run", figures=False)
+    assert again == written and sorted(p.name for p in (tmp_path / "run").iterdir()) == [
+        "summary.txt", "trace.csv", "trace.npz"]
+    assert _leftovers(tmp_path) == []
+
+
+def test_an_exception_while_writing_the_products_leaves_the_earlier_folder_whole(tmp_path, monkeypatch):
+    trace = make_synthetic_trace(n=640, n_warmup=64)
+    out = tmp_path / "run"
+    trace.write_products(out, figures=False)
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+
+    def interrupted_summary(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    other = make_synthetic_trace(n=320, n_warmup=64)
+    monkeypatch.setattr(atomic, "write_text", interrupted_summary)
+    with pytest.raises(KeyboardInterrupt):
+        other.write_products(out, figures=False)  # trace.npz and trace.csv written, then Ctrl-C
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert _leftovers(tmp_path) == []
