@@ -186,24 +186,34 @@ def _figure(summary: Sequence[Mapping[str, Any]], ground: str, path: Path) -> No
     plt.close(fig)
 
 
+#: The files of a comparison's folder (:func:`write`), as glob patterns: an existing folder of only
+#: these is replaced.
+PRODUCT_PATTERNS: tuple[str, ...] = ("runs.csv", "summary.csv", "summary.md", "fig_*.png")
+
+
 def write(rows: Sequence[Mapping[str, Any]], out: str | Path) -> dict[str, Path]:
     """Writes ``runs.csv`` (every run), ``summary.csv`` and ``summary.md`` (mean ± std over seeds)
-    and ``fig_<ground>.png`` into ``out``. Returns the paths by name."""
+    and ``fig_<ground>.png`` into ``out``, which they replace as a whole (one comparison's files,
+    all or none: :func:`vfo_py.atomic.atomic_directory`). Returns the paths by name.
+
+    Raises:
+        ValueError: ``out`` exists and holds other files.
+    """
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     summary = aggregate(rows)
-    paths = {"runs": out / "runs.csv", "summary_csv": out / "summary.csv", "summary_md": out / "summary.md"}
-    csv_table.write_csv(rows, paths["runs"])
-    csv_table.write_csv(summary, paths["summary_csv"])
-    seeds = sorted({r["seed"] for r in rows})
-    atomic.write_text(paths["summary_md"],
-        "# Trackers compared\n\n"
-        f"Seeds {seeds}; metrics over t ≥ 0 (after the warm-up), compensator fixed ON or OFF for the "
-        "whole run; mean ± std over seeds.\n\n" + format_markdown(summary) + "\n")
-    for ground in dict.fromkeys(r["ground"] for r in rows):
-        paths[f"fig_{ground}"] = out / f"fig_{ground}.png"
-        _figure(summary, ground, paths[f"fig_{ground}"])
-    return paths
+    names = {"runs": "runs.csv", "summary_csv": "summary.csv", "summary_md": "summary.md"}
+    with atomic.atomic_directory(out, replaces=PRODUCT_PATTERNS) as tmp:
+        csv_table.write_csv(rows, tmp / names["runs"])
+        csv_table.write_csv(summary, tmp / names["summary_csv"])
+        seeds = sorted({r["seed"] for r in rows})
+        atomic.write_text(tmp / names["summary_md"],
+            "# Trackers compared\n\n"
+            f"Seeds {seeds}; metrics over t ≥ 0 (after the warm-up), compensator fixed ON or OFF for the "
+            "whole run; mean ± std over seeds.\n\n" + format_markdown(summary) + "\n")
+        for ground in dict.fromkeys(r["ground"] for r in rows):
+            names[f"fig_{ground}"] = f"fig_{ground}.png"
+            _figure(summary, ground, tmp / names[f"fig_{ground}"])
+    return {name: out / file for name, file in names.items()}
 
 
 def report_section(result: Mapping[str, Any], base: str | Path) -> str:
