@@ -106,10 +106,7 @@ def run_args(args: argparse.Namespace) -> int:
     if args.print_command:
         print(" ".join(cmd))
         return 0
-    try:
-        return subprocess.call(cmd)
-    except KeyboardInterrupt:
-        return 130
+    return subprocess.call(cmd)  # Ctrl-C / SIGTERM: lcm-spy killed, then vfo's one line (vfo_py.signals)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

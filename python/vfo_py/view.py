@@ -39,6 +39,7 @@ import numpy as np
 
 from vfo_py import atomic, lcm_messages
 from vfo_py.lcm_options import DEFAULT_CHANNELS, add_lcm_arguments, open_lcm, resolve
+from vfo_py.signals import STOP_SIGNALS
 from vfo_py.trace import Trace
 
 __all__ = ["new_recording", "close_recording", "log_trace", "write_trace", "write_traces", "LiveLogger", "run_live",
@@ -266,7 +267,7 @@ class LiveLogger:
 def run_live(*, url: str, recording: Any, duration: float | None = None,
              channels: dict[str, str] | None = None, key_file: str | Path | None = None) -> LiveLogger:
     """Subscribes to the station's channels on ``url`` and logs every message until
-    ``duration`` seconds of wall time have passed or SIGINT/SIGTERM (then the recording is
+    ``duration`` seconds of wall time have passed or SIGINT/SIGTERM/SIGHUP (then the recording is
     flushed and complete). With ``key_file`` only authenticated messages are logged.
 
     Raises:
@@ -282,7 +283,7 @@ def run_live(*, url: str, recording: Any, duration: float | None = None,
     end = math.inf if duration is None else time.monotonic() + duration
     stop: list[int] = []
     previous = {sig: signal.signal(sig, lambda signum, _frame: stop.append(signum))
-                for sig in (signal.SIGINT, signal.SIGTERM)}
+                for sig in STOP_SIGNALS}
     try:
         errors = 0
         while not stop and time.monotonic() < end:
