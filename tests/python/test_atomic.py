@@ -21,6 +21,7 @@ from vfo_py import atomic, csv_table, plots, report, sweep
 from vfo_py.trace import Trace
 
 from conftest import make_synthetic_trace
+from stop_signals import start_vfo
 
 
 def _leftovers(folder: Path) -> list[str]:
@@ -127,25 +128,8 @@ def _one_runs_products(folder: Path, names: set[str], scratch: Path) -> None:
     assert (folder / "summary.txt").read_text(encoding="utf-8") == trace.summary() + "\n"
 
 
-def _handles_sighup(pid: int) -> bool:
-    """Whether process ``pid`` has a handler for SIGHUP (vfo's main is running: Python alone
-    leaves SIGHUP at its default), from the caught-signal mask in /proc."""
-    try:
-        status = Path(f"/proc/{pid}/status").read_text()
-    except FileNotFoundError:
-        return False
-    caught = next(line.split()[1] for line in status.splitlines() if line.startswith("SigCgt:"))
-    return bool(int(caught, 16) & (1 << (signal.SIGHUP - 1)))
-
-
 def _start_run(config: Path, out: Path, seed: int) -> tuple[subprocess.Popen, float]:
-    """``vfo run`` started; returns it once its main handles the stop signals, and that moment."""
-    proc = subprocess.Popen([sys.executable, "-m", "vfo_py", "run", str(config), "--out", str(out), "--seed", str(seed)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    end = time.monotonic() + 60
-    while not _handles_sighup(proc.pid) and proc.poll() is None and time.monotonic() < end:
-        time.sleep(0.002)
-    return proc, time.monotonic()
+    return start_vfo(["run", str(config), "--out", str(out), "--seed", str(seed)])
 
 
 def test_a_stop_signal_at_any_moment_of_vfo_run_leaves_its_folder_one_runs_or_none(tmp_path):

@@ -291,3 +291,33 @@ def test_replay_of_two_runs_in_one_log_and_a_truncated_last_event(tmp_path: Path
     for name in ("trace.npz", "trace.csv", "summary.txt"):
         assert (out / name).is_file(), name
     assert len(Trace.from_npz(out / "trace.npz")) == max(len(run.status["t"]) for run in r.runs)
+
+
+def test_a_stop_signal_during_vfo_replay_out_leaves_no_temporary_and_a_whole_folder_or_none(tmp_path: Path) -> None:
+    import random
+    import signal
+
+    from stop_signals import start_vfo
+
+    log = tmp_path / "run.lcmlog"
+    _write_station_log(log, n=200)
+    out = tmp_path / "out"
+    proc, ready = start_vfo(["replay", str(log), "--out", str(out)])
+    _, err = proc.communicate(timeout=120)
+    span = time.monotonic() - ready
+    assert proc.returncode == 0, err
+    names = {p.name for p in out.iterdir()}
+    rng = random.Random(7)
+    interrupted = 0
+    for sig in (signal.SIGTERM, signal.SIGHUP, signal.SIGINT):
+        proc, _ = start_vfo(["replay", str(log), "--out", str(out)])
+        time.sleep(rng.uniform(0.0, 0.9 * span))
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=120)
+        assert "Traceback" not in err, err
+        if proc.returncode != 0:
+            interrupted += 1
+            assert proc.returncode == 128 + sig and err == f"vfo: interrupted by {sig.name}, nothing more written\n", err
+        assert list(tmp_path.rglob("*.tmp")) == []
+        assert {p.name for p in out.iterdir()} == names  # the earlier replay's folder, or this one's, whole
+    assert interrupted >= 2, "the signals came after the replays had finished: the test checked little"
