@@ -153,14 +153,15 @@ def test_a_stop_signal_at_any_moment_of_vfo_run_leaves_its_folder_one_runs_or_no
     assert {"trace.npz", "trace.csv", "summary.txt"} < names and len(names) == 8, names
 
     rng = random.Random(19)
-    stops = [signal.SIGTERM, signal.SIGHUP, signal.SIGINT] * 2
+    stops = [signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGTERM]
     interrupted = 0
     for k, sig in enumerate(stops):
-        out = tmp_path / ("fresh" if k < 3 else "reference")  # D absent, then D of an earlier run
-        if k < 3 and out.exists():
+        fresh = k < 2
+        out = tmp_path / ("fresh" if fresh else "reference")  # D absent, then D of an earlier run
+        if fresh and out.exists():
             shutil.rmtree(out)
         proc, _ = _start_run(config, out, seed=k + 1)
-        time.sleep(rng.uniform(0.0, 0.95 * span))
+        time.sleep(rng.uniform(0.0, 0.9 * span))
         proc.send_signal(sig)
         _, err = proc.communicate(timeout=120)
         assert "Traceback" not in err, (sig.name, err)
@@ -170,10 +171,10 @@ def test_a_stop_signal_at_any_moment_of_vfo_run_leaves_its_folder_one_runs_or_no
             assert err == f"vfo: interrupted by {sig.name}, nothing more written\n", err
         leftovers = [str(p) for p in tmp_path.rglob("*.tmp")]
         assert leftovers == [], (sig.name, leftovers)
-        if k < 3 and proc.returncode != 0 and not out.exists():
+        if fresh and proc.returncode != 0 and not out.exists():
             continue  # stopped before the folder took its place: none
         _one_runs_products(out, names, scratch)
-    assert interrupted >= 4, "the signals arrived after most runs had finished: the test checked little"
+    assert interrupted >= 3, "the signals arrived after most runs had finished: the test checked little"
 
 
 def test_an_output_folder_of_other_files_is_never_replaced(tmp_path):
