@@ -71,6 +71,25 @@ def _foreign_entries(path: Path, patterns: Iterable[str]) -> list[str]:
                   if not (p.is_file() and any(fnmatch.fnmatchcase(p.name, pat) for pat in patterns)))
 
 
+def check_replaceable(path: str | os.PathLike, *, replaces: Iterable[str] = ()) -> None:
+    """Whether :func:`atomic_directory` may replace ``path`` (absent, or a directory of only files
+    matching ``replaces``), for a command to check before its work rather than after.
+
+    Raises:
+        ValueError: ``path`` is not a directory, or holds other entries.
+    """
+    path = Path(path)
+    if not (path.exists() or path.is_symlink()):
+        return
+    if not path.is_dir() or path.is_symlink():
+        raise ValueError(f"{path}: exists and is not a directory")
+    foreign = _foreign_entries(path, [*replaces, ".*.tmp"])  # .*.tmp: of a run killed with SIGKILL
+    if foreign:
+        shown = ", ".join(foreign[:5]) + (", ..." if len(foreign) > 5 else "")
+        raise ValueError(f"{path}: holds files that are not a run's products ({shown}); "
+                         "give a new or empty output directory")
+
+
 @contextlib.contextmanager
 def atomic_directory(path: str | os.PathLike, *, replaces: Iterable[str] = ()) -> Iterator[Path]:
     """Yields a new empty temporary directory beside ``path`` (``.NAME.XXXXXXXX.tmp``) to write
@@ -86,15 +105,7 @@ def atomic_directory(path: str | os.PathLike, *, replaces: Iterable[str] = ()) -
             before the block runs).
     """
     path = Path(path)
-    replaces = [*replaces, ".*.tmp"]  # a temporary of a run killed with SIGKILL
-    if path.exists() or path.is_symlink():
-        if not path.is_dir() or path.is_symlink():
-            raise ValueError(f"{path}: exists and is not a directory")
-        foreign = _foreign_entries(path, replaces)
-        if foreign:
-            shown = ", ".join(foreign[:5]) + (", ..." if len(foreign) > 5 else "")
-            raise ValueError(f"{path}: holds files that are not a run's products ({shown}); "
-                             "give a new or empty output directory")
+    check_replaceable(path, replaces=replaces)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = old = None
     try:

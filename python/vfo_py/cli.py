@@ -35,9 +35,11 @@ def _existing(path: str, what: str) -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from vfo_py import config, experiment
+    from vfo_py import atomic, config, experiment
+    from vfo_py.trace import PRODUCT_PATTERNS
 
     _existing(args.config, "config file")
+    atomic.check_replaceable(args.out, replaces=PRODUCT_PATTERNS)  # before the run, not after it
     cfg = config.load(args.config)
     config.apply_overrides_text(cfg, "".join(_set_line(item) for item in args.set or []))
     trace = experiment.run(config=cfg, seed=args.seed)

@@ -260,6 +260,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run_args(args: argparse.Namespace) -> int:
     """Runs, writes and prints the table for parsed :func:`add_arguments` options."""
+    atomic.check_replaceable(args.out, replaces=PRODUCT_PATTERNS)  # before the runs, not after them
     rows = run_compare(grounds=args.grounds, seeds=args.seeds, trajectories=args.trajectories,
                        trackers=args.trackers, warmup=args.warmup, duration=args.duration,
                        workers=args.workers, progress=not args.no_progress,

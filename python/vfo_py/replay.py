@@ -35,9 +35,9 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from vfo_py import _core, lcm_messages
+from vfo_py import _core, atomic, lcm_messages
 from vfo_py.lcm_options import DEFAULT_CHANNELS, add_lcm_arguments, resolve
-from vfo_py.trace import REQUIRED_SIGNALS, Trace
+from vfo_py.trace import PRODUCT_PATTERNS, REQUIRED_SIGNALS, Trace
 
 __all__ = ["ReplayResult", "replay", "to_trace", "vision_frames", "DEFAULT_CHANNELS", "main"]
 
@@ -560,6 +560,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                       key_file="key of an authenticated run (default: the --config's [lcm] key_file)")
     args = parser.parse_args(argv)
     try:
+        if args.out is not None:
+            atomic.check_replaceable(args.out, replaces=PRODUCT_PATTERNS)
         channels = resolve(args, tuple(DEFAULT_CHANNELS)).channels
         result = replay(log_path=args.log, config=args.config, key_file=args.key_file, channels=channels)
     except (ValueError, FileNotFoundError) as err:

@@ -4,7 +4,8 @@ main thread, the ``except BaseException`` blocks of :mod:`vfo_py.atomic` remove 
 and the program prints one line and exits with 128 + the signal's number (130 for Ctrl-C).
 
 Only the first signal raises; later ones are ignored, so that a second signal cannot interrupt
-the clean-up of the first. :func:`deferred` holds the signals back over a few steps that must not
+the clean-up of the first (one whose exception Python had to drop, raised in a weakref callback
+or a ``__del__``, is raised again a moment later). :func:`deferred` holds the signals back over a few steps that must not
 be cut in two (creating a temporary and recording its name; a rename into place).
 """
 
@@ -12,6 +13,8 @@ from __future__ import annotations
 
 import contextlib
 import signal
+import sys
+import threading
 from typing import Any, Iterator
 
 __all__ = ["STOP_SIGNALS", "Interrupted", "raised_as_interrupts", "deferred"]
@@ -38,26 +41,75 @@ def raised_as_interrupts() -> Iterator[None]:
     """Within the block (main thread only), the first of :data:`STOP_SIGNALS` raises
     :class:`Interrupted`; the handlers before it are restored on leaving."""
     fired: list[int] = []
+    dropped: list[int] = []
 
     def handler(signum: int, _frame: Any) -> None:
+        if _held.depth:
+            _held.signum = _held.signum or signum  # raised when the deferred() block ends
+            return
         if not fired:
             fired.append(signum)
             raise Interrupted(signum)
 
+    def again(_signum: int, _frame: Any) -> None:
+        if dropped and not fired:
+            handler(dropped.pop(), None)
+
+    previous_hook = sys.unraisablehook
+
+    def swallowed(unraisable: Any) -> None:
+        # Python runs a handler wherever the main thread is, a weakref callback or a __del__
+        # included, where the exception cannot propagate and is dropped: it is raised again
+        # 10 ms later (SIGALRM), at a point that can, most likely.
+        if isinstance(unraisable.exc_value, Interrupted) and fired:
+            dropped.append(fired.pop())
+            signal.setitimer(signal.ITIMER_REAL, 0.01)
+            return
+        previous_hook(unraisable)
+
     previous = {sig: signal.signal(sig, handler) for sig in STOP_SIGNALS}
+    previous_raise, _held.raise_ = _held.raise_, handler
+    previous[signal.SIGALRM] = signal.signal(signal.SIGALRM, again)
+    sys.unraisablehook = swallowed
     try:
         yield
     finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        _held.raise_ = previous_raise
+        sys.unraisablehook = previous_hook
         for sig, old in previous.items():
             signal.signal(sig, old)
 
 
+class _Held:
+    """The state of :func:`deferred`: how deep, the first signal held back, and the handler
+    that raises it (None outside :func:`raised_as_interrupts`)."""
+
+    def __init__(self) -> None:
+        self.depth = 0
+        self.signum = 0
+        self.raise_: Any = None
+
+
+_held = _Held()
+
+
 @contextlib.contextmanager
 def deferred() -> Iterator[None]:
-    """Blocks :data:`STOP_SIGNALS` in this thread for the block; one that arrives meanwhile is
-    delivered (its handler runs) just after."""
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
+    """Holds :data:`STOP_SIGNALS` back for the block (under :func:`raised_as_interrupts`): one
+    that arrives meanwhile raises just after it. Python runs signal handlers in the main thread
+    whichever thread received the signal, so a flag does what a signal mask of one thread
+    cannot in a process with other threads (a BLAS pool). In another thread: no effect (the
+    handler interrupts the main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    _held.depth += 1
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+        _held.depth -= 1
+        if not _held.depth and _held.signum:
+            signum, _held.signum = _held.signum, 0
+            if _held.raise_ is not None:
+                _held.raise_(signum, None)

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
-from vfo_py import atomic, csv_table, plots, report, sweep
+from vfo_py import atomic, cli, csv_table, plots, report, sweep
 from vfo_py.trace import Trace
 
 from conftest import make_synthetic_trace
@@ -209,3 +209,21 @@ def test_an_exception_while_writing_the_products_leaves_the_earlier_folder_whole
         other.write_products(out, figures=False)  # trace.npz and trace.csv written, then Ctrl-C
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
     assert _leftovers(tmp_path) == []
+
+
+@pytest.mark.parametrize("command", [["run", "CONFIG"], ["replay", "LOG"], ["compare", "--seeds", "1"]])
+def test_a_command_refuses_an_output_folder_of_other_files_before_it_works(tmp_path, command, capsys):
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "notes.txt").write_text("my own notes\n", encoding="utf-8")
+    config = tmp_path / "short.toml"
+    config.write_text("", encoding="utf-8")
+    log = tmp_path / "run.lcmlog"
+    log.write_bytes(b"")
+    args = [{"CONFIG": str(config), "LOG": str(log)}.get(a, a) for a in command]
+    start = time.perf_counter()
+    assert cli.main([*args, "--out", str(out)]) == 2
+    assert time.perf_counter() - start < 2.0  # refused at once, not after the runs
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "holds files that are not a run's products (notes.txt)" in err, err
+    assert [p.name for p in out.iterdir()] == ["notes.txt"]

@@ -15,6 +15,9 @@ from vfo_py.tune.search import SearchResult, evaluate_cases, search, shared_back
 
 __all__ = ["TuneResult", "tune"]
 
+#: The files of a tuning's folder by role: an existing folder of only these is replaced.
+_FILES = {"fragment": "tune.toml", "report": "tune.md", "simulation": "tune_sim.toml"}
+
 
 @dataclasses.dataclass(frozen=True)
 class TuneResult:
@@ -49,7 +52,7 @@ def tune(
 
     Args:
         recording: from :func:`load_recording`.
-        out: output directory (created).
+        out: output directory, replaced as a whole by the three files (created).
         kind: estimator kind to tune (None: the recording's).
         seeds: vision-noise seeds of the simulations.
         workers: parallel simulations.
@@ -60,7 +63,7 @@ def tune(
             serves every sweep of the call.
     """
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    atomic.check_replaceable(out, replaces=_FILES.values())  # before the search, not after it
     noise = estimate_noise(recording=recording)
     kind = kind or config_io.flat_values(recording.config_text)["estimator.kind"]
     sim = simulation_config(recording=recording, noise=noise, kind=kind, quick=quick)
@@ -80,10 +83,12 @@ def tune(
     fragment = fragment_toml(recorded_config=recording.config_text, tuned_config=tuned_text,
                              notes={**noise_notes(noise, recording.truth), **search_notes(found)}, header=header)
     config_io.loads(fragment)  # the fragment must parse (C++ reader): fail here, not in the user's run
-    files = {"fragment": out / "tune.toml", "report": out / "tune.md", "simulation": out / "tune_sim.toml"}
+    names = _FILES
     result = TuneResult(noise=noise, search=found, baseline=base["rms_on"], baseline_spread=base["rms_on_std"],
-                        fragment=fragment, files=files)
-    atomic.write_text(files["fragment"], fragment)
-    atomic.write_text(files["simulation"], tuned_text)
-    atomic.write_text(files["report"], report_markdown(result=result, recording=recording, command=command))
+                        fragment=fragment, files={key: out / name for key, name in names.items()})
+    report = report_markdown(result=result, recording=recording, command=command)
+    with atomic.atomic_directory(out, replaces=names.values()) as tmp:  # one tuning's files, all or none
+        atomic.write_text(tmp / names["fragment"], fragment)
+        atomic.write_text(tmp / names["simulation"], tuned_text)
+        atomic.write_text(tmp / names["report"], report)
     return result
