@@ -5,8 +5,9 @@ and the program prints one line and exits with 128 + the signal's number (130 fo
 
 Only the first signal raises; later ones are ignored, so that a second signal cannot interrupt
 the clean-up of the first (one whose exception Python had to drop, raised in a weakref callback
-or a ``__del__``, is raised again a moment later). :func:`deferred` holds the signals back over a few steps that must not
-be cut in two (creating a temporary and recording its name; a rename into place).
+or a ``__del__``, is raised again a moment later). :func:`deferred` holds the signals back over
+a few steps that must not be cut in two (creating a temporary and recording its name; a rename
+into place; removing a temporary).
 """
 
 from __future__ import annotations
