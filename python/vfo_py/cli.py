@@ -244,9 +244,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     from vfo_py import signals
 
+    program = argv is None  # the vfo program, not a caller in Python: nothing runs after main
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
-        with signals.raised_as_interrupts():
+        with signals.raised_as_interrupts(then_ignore=program):
             try:
                 if argv and argv[0] in _DELEGATED:
                     module = importlib.import_module(f"vfo_py.{_DELEGATED[argv[0]]}")

@@ -38,9 +38,11 @@ class Interrupted(KeyboardInterrupt):
 
 
 @contextlib.contextmanager
-def raised_as_interrupts() -> Iterator[None]:
+def raised_as_interrupts(*, then_ignore: bool = False) -> Iterator[None]:
     """Within the block (main thread only), the first of :data:`STOP_SIGNALS` raises
-    :class:`Interrupted`; the handlers before it are restored on leaving."""
+    :class:`Interrupted`. On leaving, the handlers before it are restored, or with
+    ``then_ignore`` the signals are ignored: a program whose work is done then exits with its
+    own status, not killed by the default action of a signal that came too late."""
     fired: list[int] = []
     dropped: list[int] = []
 
@@ -79,7 +81,7 @@ def raised_as_interrupts() -> Iterator[None]:
         _held.raise_ = previous_raise
         sys.unraisablehook = previous_hook
         for sig, old in previous.items():
-            signal.signal(sig, old)
+            signal.signal(sig, signal.SIG_IGN if then_ignore and sig in STOP_SIGNALS else old)
 
 
 class _Held:

@@ -66,3 +66,15 @@ def test_only_the_first_signal_raises_and_deferred_holds_one_back() -> None:
                     pass
                 order.append("clean-up done")
     assert order == ["block done", "clean-up done"]
+
+
+def test_then_ignore_leaves_the_stop_signals_ignored_for_a_program_that_is_done() -> None:
+    before = {sig: signal.getsignal(sig) for sig in signals.STOP_SIGNALS}
+    try:
+        with signals.raised_as_interrupts(then_ignore=True):
+            pass
+        assert all(signal.getsignal(sig) == signal.SIG_IGN for sig in signals.STOP_SIGNALS)
+        os.kill(os.getpid(), signal.SIGTERM)  # ignored: the program exits with its own status
+    finally:
+        for sig, handler in before.items():
+            signal.signal(sig, handler)
