@@ -2,12 +2,14 @@
 :mod:`vfo_py.experiment`, :mod:`vfo_py.plots`, :mod:`vfo_py.config`, :mod:`vfo_py.tune`,
 :mod:`vfo_py.compare`, :mod:`vfo_py.replay`, :mod:`vfo_py.sweep`, :mod:`vfo_py.view`,
 :mod:`vfo_py.station_command` and :mod:`vfo_py.spy`. No logic lives here. Bad input (a missing
-file, a bad key) is one line on stderr and exit status 2."""
+file, a bad key) is one line on stderr and exit status 2; Ctrl-C, SIGTERM and SIGHUP one line and
+128 + the signal's number (:mod:`vfo_py.signals`)."""
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 from pathlib import Path
 from typing import Sequence
@@ -33,9 +35,11 @@ def _existing(path: str, what: str) -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from vfo_py import config, experiment
+    from vfo_py import atomic, config, experiment
+    from vfo_py.trace import PRODUCT_PATTERNS
 
     _existing(args.config, "config file")
+    atomic.check_replaceable(args.out, replaces=PRODUCT_PATTERNS)  # before the run, not after it
     cfg = config.load(args.config)
     config.apply_overrides_text(cfg, "".join(_set_line(item) for item in args.set or []))
     trace = experiment.run(config=cfg, seed=args.seed)
@@ -134,6 +138,15 @@ def _tune(args: argparse.Namespace) -> int:
     return 0
 
 
+def _keygen(args: argparse.Namespace) -> int:
+    from vfo_py import lcm_auth
+
+    path = lcm_auth.write_key(args.key_file, size=args.bytes)
+    print(f"wrote a {args.bytes}-byte key to {path} (mode 0600): give it as --key-file or [lcm] key_file "
+          "to every program of the run")
+    return 0
+
+
 def _compare(args: argparse.Namespace) -> int:
     from vfo_py import compare
 
@@ -215,6 +228,11 @@ def build_parser() -> argparse.ArgumentParser:
     add_schedule_arguments(schedule)
     schedule.set_defaults(func=_schedule)
 
+    keygen = sub.add_parser("keygen", help="write a new key for authenticated LCM (mode 0600)")
+    keygen.add_argument("key_file", metavar="FILE", help="the new key file (never overwritten)")
+    keygen.add_argument("--bytes", type=int, default=32, metavar="N", help="key size in bytes (32 to 4096, default 32)")
+    keygen.set_defaults(func=_keygen)
+
     from vfo_py.spy import add_arguments as add_spy_arguments
 
     spy = sub.add_parser("spy", help="lcm-spy with the vfo message types (needs java and a display)")
@@ -224,16 +242,25 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    from vfo_py import signals
+
+    program = argv is None  # the vfo program, not a caller in Python: nothing runs after main
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
-        if argv and argv[0] in _DELEGATED:
-            module = importlib.import_module(f"vfo_py.{_DELEGATED[argv[0]]}")
-            return int(module.main(argv[1:]))
-        args = build_parser().parse_args(argv)
-        return int(args.func(args))
-    except (ValueError, OSError, ImportError) as err:
-        print(f"vfo: error: {err}", file=sys.stderr)
-        return 2
+        with signals.raised_as_interrupts(then_ignore=program):
+            try:
+                if argv and argv[0] in _DELEGATED:
+                    module = importlib.import_module(f"vfo_py.{_DELEGATED[argv[0]]}")
+                    return int(module.main(argv[1:]))
+                args = build_parser().parse_args(argv)
+                return int(args.func(args))
+            except (ValueError, OSError, ImportError) as err:
+                print(f"vfo: error: {err}", file=sys.stderr)
+                return 2
+    except KeyboardInterrupt as err:  # Ctrl-C, SIGTERM, SIGHUP: the temporaries are already removed
+        stop = err if isinstance(err, signals.Interrupted) else signals.Interrupted(signal.SIGINT)
+        print(f"vfo: {stop}, nothing more written", file=sys.stderr)
+        return stop.exit_status
 
 
 if __name__ == "__main__":
