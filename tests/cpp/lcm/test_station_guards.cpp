@@ -318,9 +318,8 @@ TEST(StationGuards, BacklogAfterAStallAnswersWithZeroCommands) {
 
 TEST(StationGuards, FrameAgeIgnoresASlowCameraAndConstantReplayTime) {
   // A simulation at half speed (frames every 2 T of wall time) and a replay (now constant) are
-  // never old; a permanent 200 ms increase of the latency is accepted (0.2 − 0.1) / 0.02 = 5 s
-  // after the last good frame's receipt, 0.2 s of which pass before the first late one arrives:
-  // 4.8 s = 307 frames.
+  // never old; a permanent 200 ms increase of the latency (frames still arriving at 64 Hz) is
+  // accepted at the resync_frames-th late frame: 4 frames answered with a zero command.
   StationCore slow(circle(), TrackingLoopParams{});
   StationCore replay(circle(), TrackingLoopParams{});
   for (int k = 0; k < 640; ++k) {
@@ -335,7 +334,7 @@ TEST(StationGuards, FrameAgeIgnoresASlowCameraAndConstantReplayTime) {
   int k = 0;
   for (; k < 64; ++k) shifted.handle_frame(test::circle_frame(k), k * kFramePeriod);
   for (; k < 64 * 8; ++k) shifted.handle_frame(test::circle_frame(k), k * kFramePeriod + 0.2);
-  EXPECT_EQ(shifted.status().stale_frames, 307);
+  EXPECT_EQ(shifted.status().stale_frames, StationGuardParams{}.resync_frames - 1);
   EXPECT_EQ(shifted.command().source, +mtv3_wheel_cmd_t::SOURCE_TRACKING);
   EXPECT_EQ(shifted.state(), StationState::kRunning);
 }

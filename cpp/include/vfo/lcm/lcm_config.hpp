@@ -24,11 +24,13 @@ struct LcmConfig {
 /// checked against the last accepted one before it reaches the tracking loop. The defaults suit
 /// the MTv3 (r ω_max = 1.6 m/s, 2 r ω_max / b = 48 rad/s) under a 64 Hz camera.
 struct StationGuardParams {
-  /// A frame whose utime is more than this ahead of the last accepted frame is rejected [s].
+  /// A frame whose utime is more than this ahead of the last accepted frame is rejected [s]; so
+  /// is one off the frame clock's line (FrameGuard: utime against sequence number).
   double max_utime_step = 1.0;
   /// Rejected frames that form a consistent run this long (each a plausible step after the
-  /// previous: 0 < Δutime ≤ max_utime_step, poses within the gate) are taken as the truth: the
-  /// frame clock re-anchors on them or the loop re-initialises from them [frames, ≥ 2].
+  /// previous on a clock of their own, poses within the gate) are taken as the truth: the frame
+  /// clock re-anchors on them or the loop re-initialises from them; late frames arriving at the
+  /// frame rate with one latency this long re-sync the frame age [frames, ≥ 2].
   int resync_frames = 5;
   double workspace_bound = 100.0;  ///< a pose with |x| or |y| beyond this is rejected [m]
   double theta_bound = 1e6;        ///< a heading with |θ| beyond this is rejected [rad]
@@ -42,9 +44,10 @@ struct StationGuardParams {
   /// A frame that arrives more than this later than the frame clock predicts for its receive
   /// time (a backlog after a stall) answers with a zero command, FAULT [s].
   double max_frame_age = 0.1;
-  /// Rate at which the best (utime − now) offset seen is forgotten [s/s, in [0, 1]]: a lasting
-  /// increase ΔL of the latency is accepted after (ΔL − max_frame_age) / frame_clock_drift, and a
-  /// stall of S lets frames up to max_frame_age + S · frame_clock_drift old through. (A camera or
+  /// Rate at which the best (utime − now) offset seen is forgotten [s/s, in [0, 1]]: a stall of
+  /// S lets frames up to max_frame_age + S · frame_clock_drift old through. A lasting increase of
+  /// the latency (the camera side paused) is accepted after resync_frames frames that arrive at
+  /// the frame rate with one latency; a backlog arrives in a burst and is dropped. (A camera or
   /// simulation slower than real time is never old: the age is also taken from the last frame.)
   double frame_clock_drift = 0.02;
 };
