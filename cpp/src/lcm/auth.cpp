@@ -95,6 +95,12 @@ LcmAuthKey load_lcm_key(const std::string& path) {
   if (path.empty()) throw std::invalid_argument("key_file: empty path");
   if (::stat(path.c_str(), &st) != 0) throw std::invalid_argument(what + ": no such file");
   if (!S_ISREG(st.st_mode)) throw std::invalid_argument(what + ": not a regular file");
+  if ((st.st_mode & 077) != 0) {
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+    throw std::invalid_argument(what + ": readable by group or others (mode " + mode +
+                                "); a shared key authenticates nobody: chmod 600 it");
+  }
   if (st.st_size > static_cast<off_t>(kMaxAuthKeySize)) {
     throw std::invalid_argument(what + ": a key must have " + std::to_string(kMinAuthKeySize) + " to " +
                                 std::to_string(kMaxAuthKeySize) + " bytes, got " + std::to_string(st.st_size));
@@ -106,6 +112,34 @@ LcmAuthKey load_lcm_key(const std::string& path) {
   LcmAuthKey key(bytes.data(), bytes.size(), what);
   sodium_memzero(bytes.data(), bytes.size());
   return key;
+}
+
+int lcm_url_ttl(const std::string& url) noexcept {
+  const std::size_t query = url.find('?');
+  if (query == std::string::npos) return 0;
+  for (std::size_t at = query + 1; at < url.size();) {
+    const std::size_t end = std::min(url.find('&', at), url.size());
+    if (url.compare(at, 4, "ttl=") == 0) {
+      if (end == at + 4 || end - at > 4 + 3) return -1;
+      int ttl = 0;
+      for (std::size_t i = at + 4; i < end; ++i) {
+        if (url[i] < '0' || url[i] > '9') return -1;
+        ttl = 10 * ttl + (url[i] - '0');
+      }
+      return ttl;
+    }
+    at = end + 1;
+  }
+  return 0;
+}
+
+void require_key_off_host(const std::string& url, const std::string& key_file, bool insecure) {
+  const int ttl = lcm_url_ttl(url);
+  if (ttl == 0 || !key_file.empty() || insecure) return;
+  throw std::invalid_argument(
+      "url '" + url + "' has " + (ttl < 0 ? std::string("an unreadable ttl") : "ttl=" + std::to_string(ttl)) +
+      ": its traffic leaves the host, so it must be authenticated: give --key-file (or [lcm] key_file), "
+      "or --insecure to run unauthenticated anyway");
 }
 
 LcmSigner::LcmSigner(const LcmAuthKey& key, std::uint64_t sender_id) : key_(key), sender_id_(sender_id) {

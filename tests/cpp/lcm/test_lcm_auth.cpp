@@ -286,9 +286,13 @@ class KeyFile : public ::testing::Test {
     dirs_.push_back(dir);
     return (dir / name).string();
   }
+  /// A key file of `n` bytes 0, 1, …, readable by its owner only (as load_lcm_key() demands).
   void write(const std::string& p, std::size_t n) {
-    std::ofstream out(p, std::ios::binary);
-    for (std::size_t i = 0; i < n; ++i) out.put(static_cast<char>(i));
+    {
+      std::ofstream out(p, std::ios::binary);
+      for (std::size_t i = 0; i < n; ++i) out.put(static_cast<char>(i));
+    }
+    std::filesystem::permissions(p, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   }
   void TearDown() override {
     for (const auto& d : dirs_) std::filesystem::remove_all(d);
@@ -308,6 +312,19 @@ TEST_F(KeyFile, ThirtyTwoRawBytesAreAKey) {
   const std::string p = path("key");
   write(p, 32);
   EXPECT_EQ(load_lcm_key(p).id_hex(), "630dcd2966c43366");  // the bytes 0..31, as above
+}
+
+TEST_F(KeyFile, AKeyThatGroupOrOthersMayReadIsRefusedWithItsMode) {
+  const std::string p = path("shared");
+  write(p, 32);
+  using std::filesystem::perms;
+  std::filesystem::permissions(p, perms::owner_read | perms::owner_write | perms::group_read | perms::others_read);
+  EXPECT_EQ(error(p), "key_file '" + p + "': readable by group or others (mode 0644); a shared key "
+                      "authenticates nobody: chmod 600 it");
+  std::filesystem::permissions(p, perms::owner_read | perms::group_write);
+  EXPECT_NE(error(p).find("(mode 0420)"), std::string::npos) << error(p);
+  std::filesystem::permissions(p, perms::owner_read);
+  EXPECT_EQ(error(p), "");
 }
 
 TEST_F(KeyFile, BadFilesGiveAnErrorNamingTheKeyAndPath) {
@@ -355,6 +372,34 @@ TEST(LcmAuth, SealAndVerifyDoNotAllocate) {
   }
   EXPECT_EQ(allocations, 0u);
   EXPECT_EQ(verifier.counters().accepted, 1000);
+}
+
+TEST(LcmUrl, ReadsTheTtlOfTheQuery) {
+  EXPECT_EQ(lcm_url_ttl("udpm://239.255.76.67:7667?ttl=0"), 0);
+  EXPECT_EQ(lcm_url_ttl("udpm://239.255.76.67:7667?ttl=1"), 1);
+  EXPECT_EQ(lcm_url_ttl("udpm://239.255.76.67:7667?recv_buf_size=4194304&ttl=32"), 32);
+  EXPECT_EQ(lcm_url_ttl("udpm://239.255.76.67:7667"), 0);  // LCM's default
+  EXPECT_EQ(lcm_url_ttl("memq://"), 0);
+  EXPECT_EQ(lcm_url_ttl("udpm://239.255.76.67:7667?ttl="), -1);
+  EXPECT_EQ(lcm_url_ttl("udpm://239.255.76.67:7667?ttl=-1"), -1);
+  EXPECT_EQ(lcm_url_ttl("udpm://239.255.76.67:7667?ttl=99999"), -1);
+}
+
+TEST(LcmUrl, TrafficOffTheHostNeedsAKeyOrTheOperatorsWord) {
+  EXPECT_NO_THROW(require_key_off_host("udpm://239.255.76.67:7667?ttl=0", "", false));
+  EXPECT_NO_THROW(require_key_off_host("udpm://239.255.76.67:7667?ttl=1", "run.key", false));
+  EXPECT_NO_THROW(require_key_off_host("udpm://239.255.76.67:7667?ttl=1", "", true));
+  try {
+    require_key_off_host("udpm://239.255.76.67:7667?ttl=1", "", false);
+    FAIL() << "ttl=1 without a key accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("ttl=1"), std::string::npos) << what;
+    EXPECT_NE(what.find("--key-file"), std::string::npos) << what;
+    EXPECT_NE(what.find("--insecure"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  EXPECT_THROW(require_key_off_host("udpm://239.255.76.67:7667?ttl=x", "", false), std::invalid_argument);
 }
 
 }  // namespace

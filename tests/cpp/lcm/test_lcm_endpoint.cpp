@@ -81,6 +81,7 @@ TEST(LcmEndpoint, WithAKeySealsWhatItPublishesAndUnwrapsWhatItAccepts) {
     std::ofstream out(key, std::ios::binary);
     for (int i = 0; i < 32; ++i) out.put(static_cast<char>(i));
   }
+  std::filesystem::permissions(key, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   LcmEndpoint endpoint(memq(key));
   std::filesystem::remove_all(dir);
   EXPECT_TRUE(endpoint.authenticated());

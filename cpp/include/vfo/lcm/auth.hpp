@@ -17,7 +17,8 @@
 /// The tag covers the channel name, so a message cannot be moved to another channel.
 ///
 /// The key file holds the key as raw bytes, all of the file (≥ 32 bytes, e.g.
-/// `head -c 32 /dev/urandom > key`; a text file works too, its characters and newline are the key).
+/// `head -c 32 /dev/urandom > key; chmod 600 key`; a text file works too, its characters and
+/// newline are the key). A key file that group or others may read is refused: the key is shared.
 ///
 /// Implementation: libsodium's crypto_auth_hmacsha256 (Debian libsodium-dev). Its HMAC state is a
 /// plain struct, keyed once and copied per message, so sealing and verifying never allocate (an
@@ -91,9 +92,18 @@ class LcmAuthKey {
 
 /// Reads the key file `path` ([lcm] key_file / --key-file).
 /// @throws std::invalid_argument "key_file: ..." naming the path when the file does not exist, is
-///         not a readable regular file, or holds fewer than kMinAuthKeySize (or more than
-///         kMaxAuthKeySize) bytes.
+///         not a readable regular file, may be read by group or others (mode & 077), or holds
+///         fewer than kMinAuthKeySize (or more than kMaxAuthKeySize) bytes.
 LcmAuthKey load_lcm_key(const std::string& path);
+
+/// The `ttl` of an LCM URL's query (`udpm://239.255.76.67:7667?ttl=1`): 0 when absent (LCM's
+/// own default), -1 when not a whole number ≥ 0.
+int lcm_url_ttl(const std::string& url) noexcept;
+
+/// Traffic that leaves the host (a URL with ttl > 0) must be authenticated: refuses `url` without
+/// a `key_file` unless `insecure` (the operator said so).
+/// @throws std::invalid_argument one line naming the URL, its ttl and the two ways out.
+void require_key_off_host(const std::string& url, const std::string& key_file, bool insecure);
 
 /// The sending side: wraps encoded messages in the envelope.
 class LcmSigner {
