@@ -73,10 +73,12 @@ int main(int argc, char** argv) {
                                        ? vfo::default_experiment_config()
                                        : vfo::load_experiment_config_file(lcm_options.config_path);
     vfo::cli::apply_lcm_options(lcm_options, config.lcm);
+    vfo::cli::check_lcm_security(lcm_options, config.lcm);
+    // Before --ground and --seed: an override re-derives the sensor seed from the file's.
+    if (offset.size() == 3) vfo::cli::override_key(config, "--initial-offset", "experiment.initial_offset", offset);
     vfo::ExperimentParams& ex = config.experiment;
     if (!ground.empty()) ex.ground = vfo::ground_preset(ground);
     ex.sensor.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : config.seed;
-    if (offset.size() == 3) ex.schedule.initial_offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
     options.lcm = config.lcm;
     options.latency_report = lcm_options.latency_report;
     if (lcm_options.quiet) options.print_period = 0.0;

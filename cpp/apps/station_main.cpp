@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
     vfo::ExperimentConfig config = vfo::load_station_config(lcm_options.config_path, station, watchdog_given);
     vfo::LcmConfig& lcm = config.lcm;
     vfo::cli::apply_lcm_options(lcm_options, lcm);
+    vfo::cli::check_lcm_security(lcm_options, lcm);
     station.autostart = !wait_start;
     options.lcm = lcm;
     options.latency_report = lcm_options.latency_report;

@@ -455,7 +455,9 @@ def _scenario_netfault(out: Path) -> dict[str, Any]:
             procs.append(p)
             listeners.append(p)
             _wait_line(p, "listening")
+        # ttl=1 crosses the veth link, but only between this test's own namespaces: --insecure.
         cfg = ["--config", params["config"]] if params.get("config") else []
+        cfg.append("--insecure")
         station = hosts.station.popen([program("vfo-station"), *cfg, "--url", URL_LINK, "-q"],
                                       stderr=(out / "station.err").open("w"), preexec_fn=_raise_priority)
         procs.append(station)

@@ -29,6 +29,7 @@ KEY = bytes(range(32))
 
 def _key_file(path: Path, data: bytes = KEY) -> Path:
     path.write_bytes(data)
+    path.chmod(0o600)  # the programs refuse a key that group or others may read
     return path
 
 

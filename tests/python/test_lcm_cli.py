@@ -38,6 +38,14 @@ def _assert_refused(res: subprocess.CompletedProcess[str], *words: str) -> None:
         (["--watchdog-timeout", "nan"], ["watchdog_timeout", "nan"]),
         (["--watchdog-timeout", "-5"], ["watchdog_timeout", "-5"]),
         (["--watchdog-timeout", "1e300"], ["watchdog_timeout"]),
+        # An option that overrides a config key has that key's range ([0.02, 60] s).
+        (["--watchdog-timeout", "1e-12"], ["lcm.watchdog_timeout", "1e-12", "[0.02, 60.0]"]),
+        (["--watchdog-timeout", "3600"], ["lcm.watchdog_timeout", "3600", "[0.02, 60.0]"]),
+        (["--vision-channel", ""], ["--vision-channel", "must not be empty"]),
+        (["--status-channel", ""], ["--status-channel", "must not be empty"]),
+        (["--url", ""], ["--url", "must not be empty"]),
+        (["--key-file", ""], ["--key-file", "must not be empty"]),
+        (["--config", "/dev/zero"], ["/dev/zero", "larger than 1048576 bytes"]),
         (["--fault-rate", "1e12"], ["fault_rate", "[0.1, 1000]"]),
         (["--latency-report", "no-such-dir/report.json"], ["latency_report", "cannot write"]),
         (["--no-such-option"], ["--no-such-option"]),
@@ -71,6 +79,11 @@ def test_station_refuses_bad_channel_and_guard_in_the_toml(tmp_path: Path) -> No
         (["--seed", "-5"], None, ["--seed", "-5"]),
         (["--start-utime", "-5"], None, ["--start-utime", "-5"]),
         (["--initial-offset", "nan", "nan", "nan"], None, ["initial_offset[0]", "finite", "nan"]),
+        (["--initial-offset", "0", "1e308", "0"], None,
+         ["--initial-offset", "experiment.initial_offset[1]", "[-100.0, 100.0]"]),
+        (["--vision-channel", ""], None, ["--vision-channel", "must not be empty"]),
+        (["--wheel-state-channel", ""], None, ["--wheel-state-channel", "must not be empty"]),
+        (["--config", "/dev/zero"], None, ["/dev/zero", "larger than 1048576 bytes"]),
         (["--blackout", "a:b"], None, ["--blackout", "START:DURATION", "a:b"]),
         (["--duration", "1e300"], None, ["RobotSimParams.duration"]),
         (["--latency-report", "no-such-dir/rt.json"], None, ["latency_report", "cannot write"]),
@@ -83,3 +96,26 @@ def test_robot_sim_refuses_bad_values(tmp_path: Path, args: list[str], toml: str
         args = [*args, "--config", str(tmp_path / "bad.toml")]
     _assert_refused(_run("vfo-robot-sim", args, tmp_path), *words)
     assert [p.name for p in tmp_path.iterdir()] == (["bad.toml"] if toml is not None else [])
+
+
+@pytest.mark.parametrize("name", ["vfo-station", "vfo-robot-sim"])
+def test_programs_refuse_unauthenticated_traffic_off_the_host_unless_told(tmp_path: Path, name: str) -> None:
+    # memq:// with a ttl: the rule reads the URL's ttl; were it not refused, nothing would leave
+    # the process (a udpm URL of ttl 1 would reach the host's network).
+    url = "memq://?ttl=1"
+    res = subprocess.run([program(name), "--url", url, "-q"], cwd=tmp_path, capture_output=True, text=True,
+                         timeout=20)
+    _assert_refused(res, "ttl=1", "leaves the host", "--key-file", "--insecure")
+    # --insecure lets it through to the next check.
+    listened = "--vision-channel" if name == "vfo-station" else "--command-channel"
+    res = subprocess.run([program(name), "--url", url, "--insecure", listened, "[", "-q"],
+                         cwd=tmp_path, capture_output=True, text=True, timeout=20)
+    _assert_refused(res, listened[2:].replace("-", "_"), "not a valid LCM channel pattern")
+
+
+@pytest.mark.parametrize("name", ["vfo-station", "vfo-robot-sim"])
+def test_programs_refuse_a_key_file_that_others_may_read(tmp_path: Path, name: str) -> None:
+    key = tmp_path / "run.key"
+    key.write_bytes(bytes(range(32)))
+    key.chmod(0o644)
+    _assert_refused(_run(name, ["--key-file", str(key)], tmp_path), str(key), "mode 0644", "chmod 600")

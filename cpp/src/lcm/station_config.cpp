@@ -1,7 +1,6 @@
 #include "vfo/lcm/station_config.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 #include <stdexcept>
 
 namespace vfo {
@@ -13,13 +12,13 @@ ExperimentConfig load_hashed(const std::string& path, std::int64_t& hash) {
     hash = 0;
     return default_experiment_config();
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read config file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  hash = fnv1a64(s.data(), s.size());
-  return load_experiment_config_file(path);
+  const std::string text = read_config_text(path);  // at most kMaxConfigBytes
+  hash = fnv1a64(text.data(), text.size());
+  try {
+    return parse_experiment_config(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -27,7 +26,15 @@ ExperimentConfig load_hashed(const std::string& path, std::int64_t& hash) {
 ExperimentConfig load_station_config(const std::string& path, StationParams& params,
                                      std::optional<double> watchdog_timeout) {
   ExperimentConfig config = load_hashed(path, params.config_hash);
-  params.watchdog_timeout = watchdog_timeout.value_or(config.lcm.watchdog_timeout);
+  if (watchdog_timeout) {
+    // An override of [lcm] watchdog_timeout like any other: the key's range holds.
+    char text[64];
+    std::snprintf(text, sizeof text, "lcm.watchdog_timeout = %.17g", *watchdog_timeout);
+    std::string toml = text;
+    if (toml.find_first_of(".en", 21) == std::string::npos) toml += ".0";
+    apply_overrides(config, toml);
+  }
+  params.watchdog_timeout = config.lcm.watchdog_timeout;
   params.guard = config.station;
   return config;
 }

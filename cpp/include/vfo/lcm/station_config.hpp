@@ -14,11 +14,11 @@ namespace vfo {
 
 /// Loads the TOML file at `path` (empty: default_experiment_config()), sets
 /// `params.config_hash` to the FNV-1a hash of the file's text (0 for the defaults) and
-/// `params.watchdog_timeout` to `watchdog_timeout` if given, else to the file's [lcm]
-/// watchdog_timeout, and `params.guard` to the file's [station] table. This is the one
-/// override rule of every program and binding; the values are validated by the StationCore
-/// constructor.
-/// @throws std::invalid_argument on an unreadable file or a bad key (named).
+/// `params.watchdog_timeout` to the file's [lcm] watchdog_timeout, overridden by
+/// `watchdog_timeout` if given (checked as the key is, its range included), and `params.guard`
+/// to the file's [station] table. This is the one override rule of every program and binding.
+/// The file is read with read_config_text() (at most kMaxConfigBytes).
+/// @throws std::invalid_argument on an unreadable or too large file or a bad key (named).
 ExperimentConfig load_station_config(const std::string& path, StationParams& params,
                                      std::optional<double> watchdog_timeout = std::nullopt);
 
