@@ -193,18 +193,21 @@ TEST(FrameGuard, AStrayLateFrameIsRejectedAndLeavesTheTimeBaseWhereItWas) {
   expect_on_the_clock(guard, 0, 64);
   PoseFrame late = shifted(64, -300'000);  // 0.3 s older than its number says: not a step back
   EXPECT_EQ(guard.check(late, 64 * kFramePeriod).verdict, FrameVerdict::kBadTime);
-  PoseFrame skewed = shifted(64, 3 * kFramePeriodUs + kFramePeriodUs / 2);  // 3.5 T off
+  PoseFrame skewed = shifted(64, kFramePeriodUs * 6 / 10);  // 0.6 T off: nearer frame 65's time
   EXPECT_EQ(guard.check(skewed, 64 * kFramePeriod).verdict, FrameVerdict::kBadTime);
+  PoseFrame ahead = shifted(63, 8);  // a copy of frame 63 numbered 65, 8 us later
+  ahead.sequence = 65;
+  EXPECT_EQ(guard.check(ahead, 64 * kFramePeriod).verdict, FrameVerdict::kBadTime);
   expect_on_the_clock(guard, 64, 128);
 }
 
 TEST(FrameGuard, AcceptsStampJitterWithinTheClockToleranceAndFrameGapsByTheirNumbers) {
   FrameGuard guard(StationGuardParams{});
   expect_on_the_clock(guard, 0, 64);
-  // Stamps a third of a period early or late, then 40 frames lost in transport (on the line:
+  // Stamps a fifth of a period early or late, then 40 frames lost in transport (on the line:
   // the numbers say so).
   for (std::int64_t k = 64; k < 128; ++k) {
-    const FrameCheck c = guard.check(shifted(k, (k % 2 == 0 ? 1 : -1) * kFramePeriodUs / 3), k * kFramePeriod);
+    const FrameCheck c = guard.check(shifted(k, (k % 2 == 0 ? 1 : -1) * kFramePeriodUs / 5), k * kFramePeriod);
     ASSERT_EQ(c.verdict, FrameVerdict::kAccepted) << k;
   }
   const FrameCheck c = guard.check(frame(168), 168 * kFramePeriod);

@@ -246,7 +246,8 @@ TEST(StationGuards, NonFiniteLoopOutputBecomesACountedZeroCommand) {
 }
 
 // Frames flagged invalid whose utime advances 1 us each once gave 20,000 non-zero tracking
-// commands in 2 s while the status said FAULT.
+// commands in 2 s while the status said FAULT. (Off the camera's clock, the first resync_frames − 1
+// are rejected; the clock then re-anchors on them and they are answered.)
 TEST(StationGuards, InvalidFramesNeverProduceTrackingCommands) {
   StationCore core(circle(), TrackingLoopParams{});  // watchdog_timeout 0.1 s
   double now = 0.0;
@@ -256,7 +257,7 @@ TEST(StationGuards, InvalidFramesNeverProduceTrackingCommands) {
   }
   const double last_valid = now - kFramePeriod;
   vision_pose_t f = test::circle_frame(19, false);
-  int tracking = 0, held = 0, zero_after_trip = 0, answered = 0;
+  int tracking = 0, held = 0, zero = 0, zero_after_trip = 0, answered = 0;
   for (int i = 0; i < 20000; ++i) {
     now += 1e-4;  // 20,000 frames in 2 s of wall time
     ++f.utime;
@@ -270,16 +271,58 @@ TEST(StationGuards, InvalidFramesNeverProduceTrackingCommands) {
       ++held;
       EXPECT_LT(now - last_valid, 0.1 + 1e-9) << i;  // holding only within the vision timeout
     }
+    zero += c.source != mtv3_wheel_cmd_t::SOURCE_HOLD && c.omega_left == 0.0 && c.omega_right == 0.0 ? 1 : 0;
     if (tripped) {
       zero_after_trip += c.omega_left == 0.0 && c.omega_right == 0.0 ? 1 : 0;
       EXPECT_EQ(core.state(), StationState::kFault);
     }
   }
-  EXPECT_EQ(answered, 20000);
+  const int rejected = StationGuardParams{}.resync_frames - 1;
+  EXPECT_EQ(answered, 20000 - rejected);
+  EXPECT_EQ(core.status().clock_reanchors, 1);
   EXPECT_EQ(tracking, 0);
-  EXPECT_GT(held, 0);
-  EXPECT_EQ(held + zero_after_trip, 20000);
-  EXPECT_EQ(core.status().frames_dropped, 20000);
+  EXPECT_EQ(held + zero, answered);
+  EXPECT_GT(zero_after_trip, 19000);  // zero commands from the wall-clock trip on (0.1 s)
+  EXPECT_EQ(core.status().frames_dropped, answered);
+}
+
+// One frame 0.2 / 0.5 / 0.9 s ahead (inside max_utime_step, so once accepted) moved the station's
+// time base for good; copies of real frames with bits flipped ratcheted it second by second.
+TEST(StationGuards, StrayFramesAndBitFlippedCopiesLeaveEveryRealCommandAsInACleanRun) {
+  StationCore core(circle(), TrackingLoopParams{});
+  StationCore clean(circle(), TrackingLoopParams{});
+  std::mt19937_64 rng(19);
+  int injected = 0;
+  for (std::int64_t k = 0; k < 1024; ++k) {
+    const vision_pose_t real = test::circle_frame(k);
+    const std::vector<std::uint8_t> bytes = test::encode(real);
+    const double now = k * kFramePeriod + 0.001;
+    ASSERT_TRUE(core.handle_vision(bytes.data(), static_cast<int>(bytes.size()), now));
+    ASSERT_TRUE(clean.handle_vision(bytes.data(), static_cast<int>(bytes.size()), now));
+    expect_same_command(core, clean, k);
+    ASSERT_EQ(core.status().t, clean.status().t) << k;
+    if (k == 300 || k == 400 || k == 500) {
+      vision_pose_t stray = real;
+      stray.sequence = k + 1;
+      stray.utime += k == 300 ? 200'000 : k == 400 ? 500'000 : 900'000;
+      stray.valid = k == 400 ? 0 : 1;
+      EXPECT_FALSE(core.handle_frame(stray, now + 0.0005)) << k;
+      ++injected;
+    }
+    for (int i = 0; i < 20; ++i, ++injected) {
+      std::vector<std::uint8_t> copy = bytes;
+      const int flips = 1 + static_cast<int>(rng() % 3);
+      for (int f = 0; f < flips; ++f) {
+        const std::size_t at = 8 + rng() % (copy.size() - 8);  // after the type fingerprint
+        copy[at] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+      }
+      core.handle_vision(copy.data(), static_cast<int>(copy.size()), now + 0.0005);
+    }
+  }
+  EXPECT_GT(injected, 20000);
+  EXPECT_EQ(core.status().frames_accepted, 1024);
+  EXPECT_EQ(core.status().clock_reanchors, 0);
+  EXPECT_EQ(core.status().watchdog_trips, 0);
 }
 
 // A station frozen 500 ms (SIGSTOP) then resumed once sent tracking commands from frames up to

@@ -49,9 +49,10 @@ struct FrameCheck {
 ///
 /// Frame clock: a line utime = u_a + (sequence − s_a) · P through an anchor frame, its period P
 /// [us per frame number] estimated over the whole span since the anchor. A frame is on the clock
-/// when its utime steps forward by at most max_utime_step and lies within kClockTolerance periods
-/// of the line's prediction from the last frame on it; any other frame (an early or late stamp,
-/// valid or not) is rejected and moves nothing. A run of resync_frames rejected frames that form
+/// when its number is later, its utime steps forward by at most max_utime_step and lies within
+/// kClockTolerance periods of the line's prediction from the last frame on it (closer to its own
+/// number's time than to a neighbour's); any other frame (an early or late stamp, valid or not,
+/// a copy with a bit flipped) is rejected and moves nothing. A run of resync_frames rejected frames that form
 /// a clock of their own re-anchors the line (a real clock change); the station time continues
 /// from the last confirmed frame by the sequence numbers. Until resync_frames frames agree with
 /// it, the first frame's line is unconfirmed and a consistent run overrides it from the anchor,
@@ -84,8 +85,9 @@ class FrameGuard {
   const StationGuardParams& params() const noexcept { return params_; }
 
  private:
-  /// Tolerance of the frame clock: a frame this many periods off the line is not on it.
-  static constexpr double kClockTolerance = 3.0;
+  /// Tolerance of the frame clock [periods]: a stamp this far off its number's time is not on
+  /// the line (it is nearer a neighbour's). Stamp jitter of a camera must stay below it.
+  static constexpr double kClockTolerance = 0.5;
 
   /// Rejected frames that may turn out to be the truth.
   struct FrameRun {
