@@ -45,8 +45,9 @@ def _errors_by_frame(statuses: list[bytes]) -> dict[int, float]:
     return errors
 
 
-def _stray_run(out: Path, tag: str, inject) -> dict[str, Any]:
-    """A lock-step run; `inject(lc, frame, data)` is called on every genuine frame."""
+def _stray_run(out: Path, tag: str, inject, speed: int = 4) -> dict[str, Any]:
+    """A lock-step run at `speed` x real time; `inject(lc, frame, data)` is called on every
+    genuine frame."""
     import lcm
     import vfo_lcm
 
@@ -75,7 +76,7 @@ def _stray_run(out: Path, tag: str, inject) -> dict[str, Any]:
         lc.handle_timeout(10)
     # URL_RX: the station answers every message with a status, so the robot's socket buffer must
     # hold the flood's (a lost command stalls a lock-step robot for its lockstep wait).
-    sim = _start([program("vfo-robot-sim"), "--url", URL_RX, "--lockstep", "--speed", "4", "--duration", "8",
+    sim = _start([program("vfo-robot-sim"), "--url", URL_RX, "--lockstep", "--speed", str(speed), "--duration", "8",
                   "--initial-offset", "0", "-0.05", "0.05", "-q", "--latency-report",
                   str(out / f"{tag}_sim.json")], out / f"{tag}_sim.err")
     end = time.monotonic() + 30.0
@@ -108,15 +109,19 @@ def _one_stray(early_us: int, valid: bool):
     return inject
 
 
-def _random_payloads(per_frame: int, seed: int = 19):
-    """Copies of each genuine frame with 1 to 3 random bits flipped (after the type fingerprint),
-    and one in ten wholly random bytes."""
+def _random_payloads(total: int, seed: int = 19):
+    """`total` messages spread over the run: copies of the genuine frames with 1 to 3 random bits
+    flipped (after the type fingerprint), one in ten wholly random bytes. The share per frame
+    follows the frames left (this busy listener misses some of the robot's)."""
     rng = random.Random(seed)
+    sent = [0]
 
-    def inject(lc: Any, _f: Any, data: bytes) -> int:
-        for _ in range(per_frame):
+    def inject(lc: Any, f: Any, data: bytes) -> int:
+        left = max(1, 480 - f.sequence)  # frames of the 512 left, with a margin
+        n = -(-(total - sent[0]) // left) if sent[0] < total else 0
+        for _ in range(n):
             if rng.random() < 0.1:
-                payload = bytes(rng.getrandbits(8) for _ in range(len(data)))
+                payload = rng.randbytes(len(data))
             else:
                 b = bytearray(data)
                 for _ in range(rng.randint(1, 3)):
@@ -124,7 +129,8 @@ def _random_payloads(per_frame: int, seed: int = 19):
                     b[i] ^= 1 << rng.randrange(8)
                 payload = bytes(b)
             lc.publish("VISION_POSE", payload)
-        return per_frame
+        sent[0] += n
+        return n
     return inject
 
 
@@ -137,8 +143,9 @@ def _scenario_stray(out: Path) -> dict[str, Any]:
 
 
 def _scenario_random(out: Path) -> dict[str, Any]:
-    return {"clean": _stray_run(out, "clean", lambda *_: 0),
-            "random": _stray_run(out, "random", _random_payloads(64))}
+    # 2x real time: this process must keep up with the frames while it sends the flood.
+    return {"clean": _stray_run(out, "clean", lambda *_: 0, speed=2),
+            "random": _stray_run(out, "random", _random_payloads(20480), speed=2)}
 
 
 def _scenario_pause(out: Path) -> dict[str, Any]:
