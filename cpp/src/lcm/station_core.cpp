@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "saturate.hpp"
+#include "vfo/config/range_check.hpp"
 #include "vfo/lcm/station_lcm.hpp"
 #include "vfo/util/validate.hpp"
 
@@ -16,7 +17,10 @@ using vfo_lcm::station_command_t;
 
 const StationParams& validated(const StationParams& p) {
   require_positive("StationParams.watchdog_timeout [s]", p.watchdog_timeout);
-  require_in_range("StationParams.watchdog_timeout [s]", p.watchdog_timeout, 0.0, 3600.0);
+  // The range of [lcm] watchdog_timeout, from the field list (its one home).
+  LcmConfig lcm;
+  lcm.watchdog_timeout = p.watchdog_timeout;
+  check_plausible(lcm, "StationParams");
   return p;
 }
 

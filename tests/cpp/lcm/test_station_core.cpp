@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <lcm/lcm.h>
 
 #include <cmath>
@@ -195,6 +197,19 @@ TEST(StationCore, BadParametersThrow) {
   p.watchdog_timeout = std::nan("");
   EXPECT_THROW(StationCore(circle(), TrackingLoopParams{}, p), std::invalid_argument);
   EXPECT_THROW(StationCore(nullptr, TrackingLoopParams{}), std::invalid_argument);
+  // The range is [lcm] watchdog_timeout's, from the field list.
+  for (const double timeout : {1e-12, 0.019, 3600.0}) {
+    p.watchdog_timeout = timeout;
+    try {
+      StationCore core(circle(), TrackingLoopParams{}, p);
+      ADD_FAILURE() << "watchdog_timeout " << timeout << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("StationParams.watchdog_timeout"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("[0.02, 60.0]"), std::string::npos) << e.what();
+    }
+  }
+  p.watchdog_timeout = 60.0;
+  EXPECT_NO_THROW(StationCore(circle(), TrackingLoopParams{}, p));
 }
 
 TEST(StationCore, ConfigHashIsFnv1a) {

@@ -27,8 +27,9 @@ namespace vfo {
 
 /// Station parameters besides the loop's. Validated by the StationCore constructor.
 struct StationParams {
-  /// No valid frame for this long → zero command, FAULT [s, in (0, 3600]]. The default is [lcm]
-  /// watchdog_timeout's (LcmConfig, its one home); load_station_config() applies overrides.
+  /// No valid frame for this long → zero command, FAULT [s]. Default and range are [lcm]
+  /// watchdog_timeout's (LcmConfig and the field list, their one home); load_station_config()
+  /// applies overrides.
   double watchdog_timeout = LcmConfig{}.watchdog_timeout;
   bool autostart = true;          ///< track from the first frame (false: wait for START)
   std::int64_t config_hash = 0;   ///< identifies the configuration in the status (0 = defaults)
@@ -49,7 +50,8 @@ std::int64_t fnv1a64(const char* data, std::size_t size) noexcept;
 class StationCore {
  public:
   /// @throws std::invalid_argument on an invalid loop parameter, a null trajectory, a
-  ///         watchdog_timeout outside (0, 3600] s or a guard parameter out of range (named).
+  ///         watchdog_timeout outside [lcm] watchdog_timeout's range or a guard parameter out of
+  ///         range (named).
   StationCore(std::shared_ptr<const Trajectory> trajectory, const TrackingLoopParams& loop_params,
               const StationParams& params = {});
 
