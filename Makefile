@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 PIP := $(VENV)/bin/pip
 APT_PACKAGES := build-essential cmake pkg-config libeigen3-dev libgtest-dev libgmock-dev \
                 libglib2.0-dev libsodium-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev iproute2 python3-venv clang \
-                openjdk-17-jdk-headless
+                openjdk-17-jdk-headless libopencv-dev libapriltag-dev
 # make screenshot only: a virtual X server and Mesa's software Vulkan (lavapipe) for the Rerun viewer.
 SCREENSHOT_PACKAGES := xvfb xauth mesa-vulkan-drivers
 CPP_BUILD := build/cpp
