@@ -195,7 +195,8 @@ void SyntheticCamera::render(const Pose2* poses, int np, std::uint64_t index, Sy
   out.dropped = uni(rng) < params_.drop_probability;
   out.reflection = uni(rng) < params_.reflection_probability;
   out.distractor = uni(rng) < params_.distractor_probability;
-  out.occluded = uni(rng) < params_.occlusion_probability;
+  const bool cover = uni(rng) < params_.occlusion_probability;
+  out.occluded = cover;
   if (out.dropped || np < 1) return;
 
   std::copy(floor_.begin(), floor_.end(), acc_.begin());
@@ -275,24 +276,36 @@ void SyntheticCamera::render(const Pose2* poses, int np, std::uint64_t index, Sy
     return Eigen::Vector3d(params_.field_x_min + uni(rng) * (params_.field_x_max - params_.field_x_min),
                            params_.field_y_min + uni(rng) * (params_.field_y_max - params_.field_y_min), 0.0);
   };
+  // Where extra light fell: a frame with extra light over a marker feature counts as occluded.
+  std::vector<Eigen::Vector2d> extra_spots;
+  double extra_radius = 0.0;
   if (out.reflection) {
     // A ceiling light's reflection: wide and bright enough to cross the threshold at its core.
     const Eigen::Vector2d p = camera_.project(field_point());
     const double sigma = 2.0 + 2.0 * uni(rng);
     add_spot(acc_, w_, h_, p.x(), p.y(), sigma, (150.0 + 150.0 * uni(rng)) * 2.0 * M_PI * sigma * sigma);
+    extra_spots.push_back(p);
+    extra_radius = std::max(extra_radius, 4.0 * sigma);
   }
   if (out.distractor) {
-    // An LED-like blob somewhere: on the field, or near the robot (a worse case).
+    // An LED-like blob on the floor: anywhere on the field, or (half the time) close to the
+    // robot, where it can stand in for a hidden LED.
     Eigen::Vector3d q = field_point();
     if (uni(rng) < 0.5) {
-      const double a = 2.0 * M_PI * uni(rng), r = 0.05 + 0.2 * uni(rng);
-      q = {poses[np / 2].x + r * std::cos(a), poses[np / 2].y + r * std::sin(a), plate_h};
+      const double a = 2.0 * M_PI * uni(rng), r = 0.12 + 0.23 * uni(rng);
+      q = {poses[np / 2].x + r * std::cos(a), poses[np / 2].y + r * std::sin(a), 0.0};
     }
     const Eigen::Vector2d p = camera_.project(q);
     add_spot(acc_, w_, h_, p.x(), p.y(), params_.led_sigma,
              params_.led_peak * 2.0 * M_PI * params_.led_sigma * params_.led_sigma);
+    extra_spots.push_back(p);
   }
-  if (out.occluded) {
+  if (led) {
+    const double clear = std::max(extra_radius, 4.0 * params_.led_sigma) + 4.0 * params_.led_sigma + 3.0;
+    for (const auto& e : extra_spots)
+      for (const auto& p : led_px) out.occluded = out.occluded || (e - p).norm() < clear;
+  }
+  if (cover) {
     // A dark disc (a cable, a hand) over one LED or over a part of the tag, partly or fully.
     Eigen::Vector2d centre;
     double radius;

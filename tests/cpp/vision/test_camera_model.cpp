@@ -82,8 +82,8 @@ TEST(CameraModel, DefaultLooksStraightDownFromTwoAndAHalfMetres) {
   EXPECT_NEAR(o.x(), 319.5, 1e-9);
   EXPECT_NEAR(o.y(), 239.5, 1e-9);
   const Eigen::Vector2d px = cam.project(Eigen::Vector3d(1.0, 0.75, 0));
-  EXPECT_NEAR(px.x(), 319.5 + 800.0 * 1.0 / 2.5, 1e-9);
-  EXPECT_NEAR(px.y(), 239.5 - 800.0 * 0.75 / 2.5, 1e-9);
+  EXPECT_NEAR(px.x(), 319.5 + 640.0 * 1.0 / 2.5, 1e-9);
+  EXPECT_NEAR(px.y(), 239.5 - 640.0 * 0.75 / 2.5, 1e-9);
 }
 
 TEST(CameraModel, PixelsBackToThePlaneUnderStrongDistortion) {
@@ -126,9 +126,8 @@ TEST(RigidFit, RecoversAKnownMotionExactly) {
   EXPECT_NEAR(f.x, tx, 1e-12);
   EXPECT_NEAR(f.y, ty, 1e-12);
   EXPECT_NEAR(f.residual, 0.0, 1e-12);
-  // One point moved by d: without rotation the fit would leave d·√(2/3)/√3·√… — by hand, the
-  // translation takes d/3 (residuals 2d/3, d/3, d/3: RMS d·√2/3 = 0.47 d) and the rotation can
-  // only lower it, never below 0.3 d for this triangle.
+  // One point moved by d: the translation alone leaves residuals 2d/3, d/3, d/3 (RMS d·√2/3 =
+  // 0.47 d); the best rotation lowers that, for this triangle not below 0.3 d.
   p[0].x() += 0.003;
   const RigidFit2 g = fit_rigid_2d(m, p, 3);
   EXPECT_GT(g.residual, 0.3 * 0.003);

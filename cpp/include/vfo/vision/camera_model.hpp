@@ -20,8 +20,10 @@ namespace vfo::vision {
 struct CameraIntrinsics {
   int width = 640;    ///< [px]
   int height = 480;   ///< [px]
-  double fx = 800.0;  ///< [px] 640 px across 2 m of floor from 2.5 m: 800 px
-  double fy = 800.0;  ///< [px]
+  /// [px] from 2.5 m, 2.5 × 1.875 m of floor in view: the 2 × 1.5 m field with room for a
+  /// marker 0.12 m above its edge
+  double fx = 640.0;
+  double fy = 640.0;  ///< [px]
   double cx = 319.5;  ///< [px]
   double cy = 239.5;  ///< [px]
   std::array<double, 5> distortion{0.0, 0.0, 0.0, 0.0, 0.0};  ///< k1, k2, p1, p2, k3

@@ -32,8 +32,8 @@ struct Led3Params {
   double threshold = 128.0;      ///< a spot's pixels are at least this bright [0..255]
   int min_area = 2;              ///< smallest spot above the threshold [px]
   int max_area = 400;            ///< larger bright regions are no LED [px]
-  double side_tolerance = 0.004; ///< a triangle whose sides differ more from the model is no match [m]
-  double max_residual = 0.002;   ///< RMS of the rigid fit above this: frame invalid [m]
+  double side_tolerance = 0.002; ///< a triangle whose sides differ more from the model is no match [m]
+  double max_residual = 0.001;   ///< RMS of the rigid fit above this: frame invalid [m]
 };
 
 /// An AprilTag on the robot's top, read by libapriltag; the pose comes from the tag's corners
