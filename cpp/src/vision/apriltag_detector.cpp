@@ -61,7 +61,9 @@ PoseDetection AprilTagDetector::detect(const ImageView& im) noexcept {
     zarray_get(dets, i, &det);
     if (det->id != params_.id || det->hamming > params_.max_hamming) continue;
     if (++found == 1) {
-      for (int k = 0; k < 4; ++k) corners_[k] = {det->p[k][0], det->p[k][1]};
+      // libapriltag puts pixel i's centre at i + 0.5 (its decimation maps (p − 0.5)·d + 0.5;
+      // refine_edges samples pixel ⌊p⌋); OpenCV, and this project, at i.
+      for (int k = 0; k < 4; ++k) corners_[k] = {det->p[k][0] - 0.5, det->p[k][1] - 0.5};
     }
   }
   apriltag_detections_destroy(dets);

@@ -164,18 +164,22 @@ Eigen::Vector3d SyntheticCamera::ray(double u, double v) const {
 }
 
 double SyntheticCamera::scene_on_marker_plane(const Eigen::Vector2d& q) const {
-  // q in the robot frame. -1: not on the plate (the floor shows).
+  // q in the robot frame. -1: neither tag nor plate (the floor shows).
+  if (tag_total_width_ > 0) {
+    // The tag (its white quiet zone included) lies on the plate and may overhang it.
+    const AprilTagParams& t = vision_.apriltag;
+    const double c = std::cos(t.offset_yaw), s = std::sin(t.offset_yaw);
+    const double dx = q.x() - t.offset_x, dy = q.y() - t.offset_y;
+    const double tx = c * dx + s * dy, ty = -s * dx + c * dy;  // tag frame: x right, y up
+    const double cell = t.size / tag_width_at_border_;
+    const double col = tx / cell + 0.5 * tag_total_width_, row = -ty / cell + 0.5 * tag_total_width_;
+    if (col >= 0.0 && row >= 0.0 && col < tag_total_width_ && row < tag_total_width_) {
+      const int ci = static_cast<int>(col), ri = static_cast<int>(row);
+      return tag_cells_[static_cast<std::size_t>(ri) * tag_total_width_ + ci] ? params_.tag_white : params_.tag_black;
+    }
+  }
   if (std::abs(q.x()) > 0.5 * params_.plate_length || std::abs(q.y()) > 0.5 * params_.plate_width) return -1.0;
-  if (tag_total_width_ == 0) return params_.plate_level;
-  const AprilTagParams& t = vision_.apriltag;
-  const double c = std::cos(t.offset_yaw), s = std::sin(t.offset_yaw);
-  const double dx = q.x() - t.offset_x, dy = q.y() - t.offset_y;
-  const double tx = c * dx + s * dy, ty = -s * dx + c * dy;  // tag frame: x right, y up
-  const double cell = t.size / tag_width_at_border_;
-  const double col = tx / cell + 0.5 * tag_total_width_, row = -ty / cell + 0.5 * tag_total_width_;
-  if (col < 0.0 || row < 0.0 || col >= tag_total_width_ || row >= tag_total_width_) return params_.plate_level;
-  const int ci = static_cast<int>(col), ri = static_cast<int>(row);
-  return tag_cells_[static_cast<std::size_t>(ri) * tag_total_width_ + ci] ? params_.tag_white : params_.tag_black;
+  return params_.plate_level;
 }
 
 void SyntheticCamera::render_moving(const Pose2& mid, double omega, double v, std::uint64_t index, SyntheticFrame& out) {
@@ -206,6 +210,11 @@ void SyntheticCamera::render(const Pose2* poses, int np, std::uint64_t index, Sy
 
   // The plate (and the tag on it), averaged over the exposure's poses and sub-pixels.
   double r_plate = 0.5 * std::hypot(params_.plate_length, params_.plate_width);
+  if (!led) {
+    const auto& t = vision_.apriltag;
+    const double tag_r = 0.5 * std::sqrt(2.0) * t.size * tag_total_width_ / tag_width_at_border_;
+    r_plate = std::max(r_plate, std::hypot(t.offset_x, t.offset_y) + tag_r);
+  }
   std::vector<Eigen::Vector3d> corners;
   for (int k = 0; k < np; ++k) {
     for (int sx = -1; sx <= 1; sx += 2)

@@ -9,7 +9,8 @@
 /// Corner order (libapriltag): det->p[i] = H·(−1, +1), (1, 1), (1, −1), (−1, −1) in the
 /// detector's tag coordinates, whose x runs along the printed tag's columns and y down its rows;
 /// in the tag frame of AprilTagParams (x right, y up) these are (−s/2, −s/2), (s/2, −s/2),
-/// (s/2, s/2), (−s/2, s/2), s the tag size.
+/// (s/2, s/2), (−s/2, s/2), s the tag size. libapriltag's pixel coordinates put a pixel's
+/// centre at i + 0.5; corners() are in OpenCV's (centre at i).
 ///
 /// detect() never throws; libapriltag itself allocates per frame (its zarray results).
 
