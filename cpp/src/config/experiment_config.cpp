@@ -544,6 +544,7 @@ void validate(const ExperimentConfig& config) {
   VisionSensor{p.sensor};
   require_positive("LcmConfig.watchdog_timeout", config.lcm.watchdog_timeout);
   validate(config.station);
+  vision::validate(config.vision);
   validate_schedule(p.schedule);
   RangeChecker checker;
   ExperimentConfig c = config;  // the walk takes mutable fields; the checker only reads them

@@ -28,6 +28,7 @@
 #include "vfo/config/experiment_config.hpp"
 #include "vfo/loop/tracking_loop.hpp"
 #include "vfo/trajectory/trajectory_config.hpp"
+#include "vfo/vision/vision_params.hpp"
 
 namespace vfo::config_fields {
 
@@ -371,6 +372,56 @@ template <typename V> void visit(V& v, ScheduleParams& p) {
     "\"moving\": the robot starts with the reference's speed; \"rest\": standing still");
 }
 
+template <typename V> void visit(V& v, vision::Led3Params& p) {
+  v("leds", p.leds, "m", "the three LEDs (x, y) in the robot frame (x forward, y left, origin at the axle midpoint)",
+    closed(-1.0, 1.0, "each coordinate: on a robot's top, within 1 m of its axle"));
+  v("height", p.height, "m", "height of the LED plane above the floor",
+    closed(-10.0, 10.0, "a marker within 10 m of the floor"));
+  v("threshold", p.threshold, "0..255", "an LED spot's pixels are at least this bright",
+    closed(1.0, 255.0, "an 8-bit gray level"));
+  v("min_area", p.min_area, "px", "smallest bright region taken for an LED",
+    closed(1.0, 1e4, "at least one pixel; 1e4 px is a tenth of a VGA frame"));
+  v("max_area", p.max_area, "px", "larger bright regions are glare, not LEDs",
+    closed(1.0, 1e6, "at least one pixel; 1e6 px is more than a VGA frame"));
+  v("side_tolerance", p.side_tolerance, "m", "a triangle whose sides differ more from the model's is no match",
+    open_closed(0.0, 0.1, "> 0; beyond 10 cm any three spots match"));
+  v("max_residual", p.max_residual, "m", "RMS of the rigid fit above this: frame invalid",
+    open_closed(0.0, 0.1, "> 0; beyond 10 cm any fit passes"));
+}
+
+template <typename V> void visit(V& v, vision::AprilTagParams& p) {
+  v("family", p.family, "-", "libapriltag family: tag36h11 (default; few false positives) | tag25h9 | tag16h5 | tagStandard41h12");
+  v("id", p.id, "-", "id of the robot's tag in the family", closed(0.0, 1e5, "an id of a libapriltag family"));
+  v("size", p.size, "m", "edge of the tag's black border square (libapriltag's tag size)",
+    open_closed(0.0, 10.0, "> 0; a tag up to 10 m"));
+  v("height", p.height, "m", "height of the tag's plane above the floor",
+    closed(-10.0, 10.0, "a marker within 10 m of the floor"));
+  v("offset_x", p.offset_x, "m", "tag centre ahead of the axle midpoint", closed(-1.0, 1.0, "on a robot's top"));
+  v("offset_y", p.offset_y, "m", "tag centre left of the axle midpoint", closed(-1.0, 1.0, "on a robot's top"));
+  v("offset_yaw", p.offset_yaw, "rad", "angle from the robot's x axis to the tag's x axis (printed right)",
+    closed(-7.0, 7.0, "an angle within ±2π (and a little)"));
+  v("max_hamming", p.max_hamming, "bits", "corrected bits accepted (0: exact codes only)",
+    closed(0.0, 3.0, "libapriltag corrects at most 3 bits"));
+  v("decimate", p.decimate, "-", "libapriltag quad_decimate (1: full resolution)",
+    closed(1.0, 8.0, "libapriltag's useful decimations"));
+  v("max_residual", p.max_residual, "m", "RMS of the corner fit above this: frame invalid",
+    open_closed(0.0, 0.1, "> 0; beyond 10 cm any fit passes"));
+}
+
+template <typename V> void visit_vision(V& v, vision::VisionParams& p) {
+  v("intrinsics_file", p.intrinsics_file, "-",
+    "ROS camera_info YAML of the camera (plumb_bob); empty: the built-in 640×480 camera (f = 640 px)");
+  v("rvec", p.rvec, "rad", "camera pose: Rodrigues vector of R in X_cam = R·X_floor + t (OpenCV)",
+    closed(-7.0, 7.0, "each component: a rotation vector within ±2π (and a little)"));
+  v("tvec", p.tvec, "m", "camera pose: t in X_cam = R·X_floor + t (OpenCV)",
+    closed(-100.0, 100.0, "each component: a camera within 100 m of the floor origin"));
+  v("exposure_time", p.exposure_time, "s", "shutter open time (the synthetic camera's motion blur)",
+    closed(0.0, 1.0, "a shutter open up to a second"));
+  v("exposure_latency", p.exposure_latency, "s",
+    "capture timestamp minus the middle of the exposure (subtracted: VISION_POSE utime is the middle)",
+    closed(-1.0, 1.0, "a timestamp within a second of its exposure"));
+}
+
 /// The whole configuration file, table by table, in the order the writer emits it.
 template <typename V> void visit_config(V& v, ExperimentConfig& c) {
   v.table("experiment", "seed, timing and the compensator schedule (Table 1)");
@@ -417,6 +468,12 @@ template <typename V> void visit_config(V& v, ExperimentConfig& c) {
   visit(v, c.lcm);
   v.table("station", "vfo-station's guards against bad frames (clock, pose gate, frame age)");
   visit(v, c.station);
+  v.table("vision", "vfo-vision: the overhead camera and the robot's marker; marker selects the keys that follow");
+  visit_vision(v, c.vision);
+  v.kind("marker", c.vision.marker, vision::kMarkerKinds,
+         "led3: three LEDs in an asymmetric triangle (paper Sec. 4.1) | apriltag: one tag (libapriltag)");
+  if (v.variant(c.vision.marker, "led3")) visit(v, c.vision.led3);
+  if (v.variant(c.vision.marker, "apriltag")) visit(v, c.vision.apriltag);
 }
 
 // ------------------------------------------------------------------------------ struct members
@@ -468,11 +525,19 @@ template <typename V> void visit_members(V& v, TrajectoryConfig& p) {
   v.member("lemniscate", p.lemniscate, "parameters of type 'lemniscate'");
 }
 
+template <typename V> void visit_members(V& v, vision::VisionParams& p) {
+  visit_vision(v, p);
+  v.member("marker", p.marker, "the marker kind: one of MARKER_KINDS");
+  v.member("led3", p.led3, "the LED triangle (marker 'led3')");
+  v.member("apriltag", p.apriltag, "the AprilTag (marker 'apriltag')");
+}
+
 template <typename V> void visit_members(V& v, ExperimentConfig& p) {
   v.member("experiment", p.experiment, "everything but the trajectory");
   v.member("trajectory", p.trajectory, "the reference trajectory");
   v.member("lcm", p.lcm, "LCM transport");
   v.member("station", p.station, "the station's guards against bad frames");
+  v.member("vision", p.vision, "vfo-vision: camera and marker");
   v.member("seed", p.seed, "seed of the vision noise");
 }
 

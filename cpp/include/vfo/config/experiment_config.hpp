@@ -12,7 +12,7 @@
 /// [estimator], [filter.theta], [filter.position], [robot] (Mtv3Params), [wheels] (omega_max and,
 /// when the controller's model differs from the robot, wheel_radius, track_width), [ground]
 /// (preset, then overrides), [sensor] (VisionSensorParams), [lcm] (LcmConfig), [station]
-/// (StationGuardParams).
+/// (StationGuardParams), [vision] (vision::VisionParams; marker = led3 | apriltag, then its keys).
 
 #include <cstdint>
 #include <memory>
@@ -22,6 +22,7 @@
 
 #include "vfo/sim/experiment.hpp"
 #include "vfo/trajectory/trajectory_config.hpp"
+#include "vfo/vision/vision_params.hpp"
 
 namespace vfo {
 
@@ -75,6 +76,7 @@ struct ExperimentConfig {
   TrajectoryConfig trajectory{};
   LcmConfig lcm{};
   StationGuardParams station{};
+  vision::VisionParams vision{};  ///< [vision]: vfo-vision's camera and marker
   std::uint64_t seed = 1;
 };
 
