@@ -19,3 +19,14 @@ target_link_libraries(vfo_lcm_peer PRIVATE vfo::warnings)
 add_executable(vfo_lcm_echo ${CMAKE_CURRENT_SOURCE_DIR}/lcm/vfo_lcm_echo.cpp)
 target_link_libraries(vfo_lcm_echo PRIVATE vfo::lcm_types)
 target_link_libraries(vfo_lcm_echo PRIVATE vfo::warnings)
+
+# The vision system: detector speed (Google Benchmark, with libapriltag's own detect beside it)
+# and the many-frame accuracy run (vfo_vision_accuracy [frames] [marker] [seed]).
+if(TARGET vfo::vision)
+  pkg_check_modules(VFO_BENCH_APRILTAG REQUIRED IMPORTED_TARGET apriltag)
+  add_executable(vfo_vision_bench ${CMAKE_CURRENT_SOURCE_DIR}/vision/bench_vision.cpp)
+  target_link_libraries(vfo_vision_bench PRIVATE vfo::vision PkgConfig::VFO_BENCH_APRILTAG benchmark::benchmark
+                                                 benchmark::benchmark_main vfo::warnings)
+  add_executable(vfo_vision_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/vision/vision_accuracy.cpp)
+  target_link_libraries(vfo_vision_accuracy PRIVATE vfo::vision vfo::warnings)
+endif()

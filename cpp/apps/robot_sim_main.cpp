@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
   std::vector<double> offset;
   std::vector<std::string> blackouts;
   std::int64_t seed = -1, start_utime = -1;
+  std::string camera = "noise", truth_channel = "VISION_TRUTH";
   vfo::RobotSimParams params;
   app.add_option("--ground", ground, "ground preset A, B, C or adhesive (overrides [ground])");
   app.add_option("--seed", seed, "vision noise seed, >= 0 (default [experiment] seed)")
@@ -126,6 +127,12 @@ int main(int argc, char** argv) {
   app.add_option("--blackout", blackouts, "START:DURATION [s]: the camera publishes nothing then (repeatable)");
   app.add_option("--start-utime", start_utime, "utime of the first exposure [us], >= 0 (default: wall clock)")
       ->check(kNonNegative);
+  app.add_option("--camera", camera,
+                 "noise: frames from the noise model ([sensor]) on the vision channel; synthetic: the true "
+                 "pose of each exposure on --truth-channel, for vfo-vision --source synthetic to render")
+      ->check(CLI::IsMember({"noise", "synthetic"}))->capture_default_str();
+  app.add_option("--truth-channel", truth_channel, "--camera synthetic: channel of the true poses")
+      ->capture_default_str();
   vfo::cli::RealtimeOptions realtime;
   vfo::cli::add_realtime_options(app, realtime);
   if (const int rc = vfo::cli::parse_command_line(app, argc, argv, "vfo-robot-sim"); rc >= 0) return rc;
@@ -151,6 +158,12 @@ int main(int argc, char** argv) {
                             {"wheel_state_channel", lc.wheel_state_channel}});
     if (!lcm_options.latency_report.empty()) {
       vfo::require_writable_file("latency_report", lcm_options.latency_report);
+    }
+    const bool synthetic = camera == "synthetic";
+    if (synthetic && ex.sensor.latency_frames != 0) {
+      // The truth must be the pose at the exposure it stamps; the delay is vfo-vision's own.
+      throw std::invalid_argument("--camera synthetic needs [sensor] latency_frames = 0, got " +
+                                  std::to_string(ex.sensor.latency_frames));
     }
     params.command_timeout = 1e-3 * command_timeout_ms;
     params.lockstep_wait = 1e-3 * lockstep_wait_ms;
@@ -217,7 +230,21 @@ int main(int argc, char** argv) {
                    static_cast<long long>(c.commands_without_heartbeat), auth, q[0], q[1], q[2]);
     };
     while (g_stop == 0 && !robot.finished()) {
-      if (robot.capture(vfo::monotonic_seconds())) publish(lcm, lc.vision_channel, robot.vision_pose(), sign, buffer);
+      if (robot.capture(vfo::monotonic_seconds())) {
+        if (synthetic) {
+          // The true pose at this exposure; vfo-vision renders, detects and publishes the frame.
+          vfo_lcm::vision_pose_t truth = robot.vision_pose();
+          const Eigen::Vector3d q = robot.plant().pose();
+          truth.theta = q[0];
+          truth.x = q[1];
+          truth.y = q[2];
+          truth.valid = 1;
+          truth.quality = 1.0f;
+          publish(lcm, truth_channel, truth, sign, buffer);
+        } else {
+          publish(lcm, lc.vision_channel, robot.vision_pose(), sign, buffer);
+        }
+      }
       publish(lcm, lc.wheel_state_channel, robot.wheel_state(), sign, buffer);
       if (params.lockstep) {
         for (double now = vfo::monotonic_seconds(); g_stop == 0 && robot.waiting(now);

@@ -12,5 +12,7 @@ target_link_libraries(_core PRIVATE vfo::core pybind11::headers tomlplusplus::to
 if(TARGET vfo::lcm_driver)
   target_link_libraries(_core PRIVATE vfo::lcm_driver)
 endif()
+# vfo_py._core.vision: the vision system (OpenCV, libapriltag).
+target_link_libraries(_core PRIVATE vfo::vision)
 target_link_libraries(_core PRIVATE vfo::warnings)
 install(TARGETS _core LIBRARY DESTINATION vfo_py)

@@ -24,6 +24,7 @@ void bind_loop(pybind11::module_& m);
 void bind_sim(pybind11::module_& m);
 void bind_config(pybind11::module_& m);
 void bind_lcm(pybind11::module_& m);
+void bind_vision(pybind11::module_& m);
 
 /// "Name(a=1, b=2)" from (field, value) pairs, for the parameter structs' __repr__.
 template <typename... Fields>

@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
   vfo::bindings::bind_sim(m);
   vfo::bindings::bind_config(m);
   vfo::bindings::bind_lcm(m);
+  vfo::bindings::bind_vision(m);
 }

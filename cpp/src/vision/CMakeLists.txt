@@ -9,6 +9,7 @@ add_library(vfo_vision STATIC
   apriltag_family.cpp
   calibration.cpp
   camera_model.cpp
+  frame_source.cpp
   led3_detector.cpp
   marker_detector.cpp
   rigid_fit.cpp
@@ -16,3 +17,10 @@ add_library(vfo_vision STATIC
 add_library(vfo::vision ALIAS vfo_vision)
 target_link_libraries(vfo_vision PUBLIC vfo::core ${OpenCV_LIBS} PRIVATE PkgConfig::APRILTAG vfo::warnings)
 target_include_directories(vfo_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+# vfo::vision_lcm: vfo-vision's core (frame → vision_pose_t) and its LCM driver.
+if(TARGET vfo::lcm_driver)
+  add_library(vfo_vision_lcm STATIC vision_core.cpp vision_driver.cpp)
+  add_library(vfo::vision_lcm ALIAS vfo_vision_lcm)
+  target_link_libraries(vfo_vision_lcm PUBLIC vfo::vision vfo::lcm_driver PRIVATE vfo::warnings)
+endif()
