@@ -274,6 +274,10 @@ def build_parser() -> argparse.ArgumentParser:
     spy = sub.add_parser("spy", help="lcm-spy with the vfo message types (needs java and a display)")
     add_spy_arguments(spy)
     spy.set_defaults(func=_spy)
+
+    from vfo_py import vision
+
+    vision.add_parsers(sub)
     return parser
 
 

@@ -26,5 +26,5 @@ if(TARGET vfo::vision)
   # image_u8_destroy (of apriltag_to_image's result) lives in libapriltag-utils.
   find_library(VFO_APRILTAG_UTILS apriltag-utils HINTS ${VFO_TEST_APRILTAG_LIBRARY_DIRS} REQUIRED)
   target_link_libraries(vfo_vision_tests PRIVATE PkgConfig::VFO_TEST_APRILTAG ${VFO_APRILTAG_UTILS})
-  gtest_discover_tests(vfo_vision_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(vfo_vision_tests TEST_PREFIX "Vision." DISCOVERY_TIMEOUT 60)
 endif()
