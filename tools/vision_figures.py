@@ -16,9 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from vfo_py import _core  # noqa: E402
-
-V = _core.vision
+from vfo_py import vision as V  # noqa: E402
 
 
 def to_pixel(x: float, y: float, h: float, k) -> tuple[float, float]:
@@ -32,7 +30,7 @@ def frame_figure(out: Path) -> None:
     k = V.intrinsics_of(p)
     synthetic = V.SyntheticCameraParams(reflection_probability=1.0, distractor_probability=1.0, seed=4)
     theta, x, y = 0.8, 0.25, -0.15
-    image, flags = V.render(p, theta=theta, x=x, y=y, omega=3.1, v=0.93, index=2, synthetic=synthetic)
+    image, flags = V.render_frame(p, theta=theta, x=x, y=y, omega=3.1, v=0.93, index=2, synthetic=synthetic)
     d = V.detect(image, p)
     fig, ax = plt.subplots(figsize=(8, 6))
     ax.imshow(image, cmap="gray", vmin=0, vmax=255)
@@ -65,7 +63,7 @@ def accuracy_map(out: Path, frames: int = 6) -> None:
         for i, x in enumerate(xs):
             errs = []
             for _ in range(frames):
-                image, _ = V.render(p, theta=0.5, x=float(x), y=float(y), index=index)
+                image, _ = V.render_frame(p, theta=0.5, x=float(x), y=float(y), index=index)
                 index += 1
                 d = detector.detect(image)
                 errs.append((d.x - x, d.y - y) if d.valid else (np.nan, np.nan))

@@ -39,7 +39,7 @@ py::tuple names(const std::array<const char*, N>& list) {
 }  // namespace
 
 void bind_vision(py::module_& root) {
-  py::module_ m = root.def_submodule("vision", "The overhead camera: detectors, synthetic camera, calibration.");
+  py::module_ m = root.def_submodule("_vision", "The overhead camera: detectors, synthetic camera, calibration (vfo_py.vision).");
   StructBinder<vision::Led3Params>(m, "Led3Params", "Three LEDs in an asymmetric triangle (marker 'led3').")
       .fields_from_list()
       .validator([](const vision::Led3Params& p) { vision::validate(p); })

@@ -1,6 +1,7 @@
 """The overhead vision system from Python: detection on image files, synthetic frames and camera
-calibration, a thin layer over ``vfo_py._core.vision`` (C++ ``vfo::vision``), and the ``vfo vision``
-and ``vfo calibrate`` subcommands (:func:`add_parsers`)."""
+calibration, a thin layer over ``vfo_py._core._vision`` (C++ ``vfo::vision``; its names are
+re-exported here: ``vfo_py.vision.detect(image, params)``, ``render``, ``calibrate_intrinsics`` ...),
+and the ``vfo vision`` and ``vfo calibrate`` subcommands (:func:`add_parsers`)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,31 @@ from typing import Any, Sequence
 
 from vfo_py import _core, atomic
 
-_v = _core.vision
+_v = _core._vision
+
+# The C++ API under the names it has there (the module's own wrappers below take files).
+VisionParams = _v.VisionParams
+Led3Params = _v.Led3Params
+AprilTagParams = _v.AprilTagParams
+SyntheticCameraParams = _v.SyntheticCameraParams
+CameraIntrinsics = _v.CameraIntrinsics
+PoseDetection = _v.PoseDetection
+DetectionStatus = _v.DetectionStatus
+MarkerDetector = _v.MarkerDetector
+MARKER_KINDS = _v.MARKER_KINDS
+APRILTAG_FAMILIES = _v.APRILTAG_FAMILIES
+detect = _v.detect
+render_frame = _v.render
+render_checkerboard = _v.render_checkerboard
+read_camera_info = _v.read_camera_info
+parse_camera_info = _v.parse_camera_info
+camera_info_yaml = _v.camera_info_yaml
+intrinsics_of = _v.intrinsics_of
+read_gray_image = _v.read_gray_image
+write_gray_image = _v.write_gray_image
+calibrate_floor_points = _v.calibrate_floor_points
+calibrate_floor_apriltag = _v.calibrate_floor_apriltag
+calibrate_intrinsics = _v.calibrate_intrinsics
 
 CSV_COLUMNS = ("file", "valid", "theta", "x", "y", "quality")
 
@@ -53,8 +78,8 @@ def render(*, theta: float, x: float, y: float, omega: float = 0.0, v: float = 0
     return _v.render(vision_params(config), theta=theta, x=x, y=y, omega=omega, v=v, index=index, synthetic=synthetic)
 
 
-def calibrate_intrinsics(*, images: Sequence[str | Path], columns: int = 9, rows: int = 6,
-                         square: float = 0.03) -> tuple[Any, float, list[int]]:
+def calibrate_intrinsics_files(*, images: Sequence[str | Path], columns: int = 9, rows: int = 6,
+                               square: float = 0.03) -> tuple[Any, float, list[int]]:
     """Checkerboard calibration: (intrinsics, RMS reprojection error [px], indices of the images used)."""
     arrays = [_v.read_gray_image(str(p)) for p in images]
     return _v.calibrate_intrinsics(arrays, columns=columns, rows=rows, square=square)
@@ -98,7 +123,7 @@ def _vision(args: argparse.Namespace) -> int:
 
 def _calibrate(args: argparse.Namespace) -> int:
     if args.what == "intrinsics":
-        k, rms, used = calibrate_intrinsics(images=args.images, columns=args.columns, rows=args.rows, square=args.square)
+        k, rms, used = calibrate_intrinsics_files(images=args.images, columns=args.columns, rows=args.rows, square=args.square)
         atomic.write_text(Path(args.out), _v.camera_info_yaml(k))
         print(f"{args.out}: {len(used)}/{len(args.images)} images, RMS reprojection error {rms:.3f} px")
         return 0

@@ -7,10 +7,10 @@ import math
 
 import pytest
 
-from vfo_py import _core, cli, config
+from vfo_py import cli, config
 from vfo_py import vision as vis
 
-V = _core.vision
+V = vis
 
 
 def test_vision_params_are_generated_from_the_field_list_and_checked():
@@ -42,7 +42,7 @@ def test_vision_table_round_trips_through_the_toml_file():
 @pytest.mark.parametrize("marker", ["led3", "apriltag"])
 def test_render_then_detect_recovers_the_pose(marker):
     p = V.VisionParams(marker=marker)
-    image, flags = V.render(p, theta=0.7, x=0.31, y=-0.22, omega=3.1, v=0.93, index=3)
+    image, flags = V.render_frame(p, theta=0.7, x=0.31, y=-0.22, omega=3.1, v=0.93, index=3)
     assert image.shape == (480, 640) and image.dtype.name == "uint8"
     assert not flags["dropped"]
     d = V.detect(image, p)
@@ -60,7 +60,7 @@ def test_cli_render_and_detect_write_the_csv(tmp_path):
         assert cli.main(["vision", "render", "--theta", "1.0", "--x", str(x), "--y", str(y), "--out", str(out)]) == 0
         frames.append(out)
     blank = tmp_path / "blank.png"
-    V.write_gray_image(str(blank), V.render(V.VisionParams(), theta=0, x=0, y=0)[0] * 0)
+    V.write_gray_image(str(blank), V.render_frame(V.VisionParams(), theta=0, x=0, y=0)[0] * 0)
     out_csv = tmp_path / "poses.csv"
     assert cli.main(["vision", "detect", *map(str, frames), str(blank), "--out", str(out_csv)]) == 0
     with out_csv.open() as fh:
@@ -89,7 +89,7 @@ def test_cli_calibrate_intrinsics_and_floor(tmp_path, capsys):
     assert abs(found.cx - k.cx) < 1.0 and abs(found.cy - k.cy) < 1.0
     # The floor pose from four points seen by the default overhead camera.
     p = V.VisionParams()
-    V.write_gray_image(str(tmp_path / "unused.png"), V.render(p, theta=0, x=0, y=0)[0])
+    V.write_gray_image(str(tmp_path / "unused.png"), V.render_frame(p, theta=0, x=0, y=0)[0])
     (tmp_path / "overhead.yaml").write_text(V.camera_info_yaml(V.intrinsics_of(p)))
     f = 640.0 / 2.5
     pts = [(-0.9, -0.7), (0.9, -0.7), (0.9, 0.7), (-0.9, 0.7)]

@@ -1,6 +1,7 @@
 #include "vfo/vision/calibration.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -26,13 +27,8 @@ cv::Mat as_mat(const ImageView& im) {
   return cv::Mat(im.height, im.width, CV_8UC1, const_cast<std::uint8_t*>(im.data), static_cast<std::size_t>(im.stride));
 }
 
-FloorCalibration solve(const CameraIntrinsics& k, const std::vector<cv::Point3d>& obj,
-                       const std::vector<cv::Point2d>& img, int flags) {
-  const cv::Matx33d K(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
-  const cv::Vec<double, 5> D(k.distortion[0], k.distortion[1], k.distortion[2], k.distortion[3], k.distortion[4]);
-  cv::Vec3d rvec, tvec;
-  if (!cv::solvePnP(obj, img, K, D, rvec, tvec, false, flags)) throw std::invalid_argument("solvePnP failed");
-  cv::solvePnPRefineLM(obj, img, K, D, rvec, tvec);
+double reprojection_rms(const std::vector<cv::Point3d>& obj, const std::vector<cv::Point2d>& img, const cv::Matx33d& K,
+                        const cv::Vec<double, 5>& D, const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
   std::vector<cv::Point2d> re;
   cv::projectPoints(obj, rvec, tvec, K, D, re);
   double sq = 0.0;
@@ -40,11 +36,44 @@ FloorCalibration solve(const CameraIntrinsics& k, const std::vector<cv::Point3d>
     const cv::Point2d d = re[i] - img[i];
     sq += d.dot(d);
   }
-  FloorCalibration out;
-  out.pose.rvec = {rvec[0], rvec[1], rvec[2]};
-  out.pose.tvec = {tvec[0], tvec[1], tvec[2]};
-  out.rms = std::sqrt(sq / re.size());
-  return out;
+  return std::sqrt(sq / static_cast<double>(re.size()));
+}
+
+// Every candidate of IPPE (planar: both of its solutions) and SQPnP, each refined by
+// Levenberg–Marquardt; the lowest reprojection error wins. (A single solve can end at the wrong
+// one: LM on a Rodrigues vector of angle π — a camera looking straight down — can diverge, and a
+// symmetric point set has two plausible planar poses.)
+FloorCalibration solve(const CameraIntrinsics& k, const std::vector<cv::Point3d>& obj,
+                       const std::vector<cv::Point2d>& img, bool planar) {
+  const cv::Matx33d K(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  const cv::Vec<double, 5> D(k.distortion[0], k.distortion[1], k.distortion[2], k.distortion[3], k.distortion[4]);
+  std::vector<std::pair<cv::Vec3d, cv::Vec3d>> candidates;
+  for (const int method : {planar ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_ITERATIVE, cv::SOLVEPNP_SQPNP}) {
+    std::vector<cv::Mat> rvecs, tvecs;
+    try {
+      cv::solvePnPGeneric(obj, img, K, D, rvecs, tvecs, false, static_cast<cv::SolvePnPMethod>(method));
+    } catch (const cv::Exception&) {
+      continue;
+    }
+    for (std::size_t i = 0; i < rvecs.size(); ++i) {
+      candidates.emplace_back(cv::Vec3d(rvecs[i].reshape(1, 3)), cv::Vec3d(tvecs[i].reshape(1, 3)));
+    }
+  }
+  if (candidates.empty()) throw std::invalid_argument("calibrate_floor: solvePnP found no pose");
+  FloorCalibration best;
+  best.rms = std::numeric_limits<double>::infinity();
+  for (auto [rvec, tvec] : candidates) {
+    for (int refine = 0; refine < 2; ++refine) {
+      if (refine == 1) cv::solvePnPRefineLM(obj, img, K, D, rvec, tvec);
+      const double rms = reprojection_rms(obj, img, K, D, rvec, tvec);
+      if (rms < best.rms) {
+        best.rms = rms;
+        best.pose.rvec = {rvec[0], rvec[1], rvec[2]};
+        best.pose.tvec = {tvec[0], tvec[1], tvec[2]};
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -112,7 +141,7 @@ FloorCalibration calibrate_floor_points(const CameraIntrinsics& k, const std::ve
   }
   bool planar = true;
   for (const auto& p : floor_points) planar = planar && std::abs(p.z()) < 1e-12;
-  return solve(k, obj, img, planar ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_ITERATIVE);
+  return solve(k, obj, img, planar);
 }
 
 FloorCalibration calibrate_floor_apriltag(const CameraIntrinsics& k, const ImageView& image, const AprilTagParams& tag) {
@@ -135,7 +164,7 @@ FloorCalibration calibrate_floor_apriltag(const CameraIntrinsics& k, const Image
     obj.emplace_back(tag.offset_x + c * t[i].x() - s * t[i].y(), tag.offset_y + s * t[i].x() + c * t[i].y(), 0.0);
     img.emplace_back(det.corners()[i].x(), det.corners()[i].y());
   }
-  return solve(k, obj, img, cv::SOLVEPNP_IPPE);
+  return solve(k, obj, img, true);
 }
 
 std::vector<std::uint8_t> render_checkerboard(const CameraIntrinsics& k, const FloorPose& board_pose,

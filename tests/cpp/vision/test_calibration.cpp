@@ -43,10 +43,18 @@ TEST(Calibration, FloorPoseFromFourPointsAndFromATag) {
   std::vector<Eigen::Vector3d> pts{{-0.9, -0.7, 0}, {0.9, -0.7, 0}, {0.9, 0.7, 0}, {-0.9, 0.7, 0}, {0.1, 0.2, 0}};
   const auto px = cam.project(pts);
   const FloorCalibration f = calibrate_floor_points(cam.intrinsics(), pts, px);
-  EXPECT_LT((f.pose.rvec - cam.pose().rvec).norm(), 1e-6);
+  // The same rotation (a Rodrigues vector is unique only up to 2π along its axis) and translation.
+  EXPECT_LT((CameraModel(cam.intrinsics(), f.pose).rotation() - cam.rotation()).norm(), 1e-6);
   EXPECT_LT((f.pose.tvec - cam.pose().tvec).norm(), 1e-6);
   EXPECT_THROW(calibrate_floor_points(cam.intrinsics(), {pts[0], pts[1], pts[2]}, {px[0], px[1], px[2]}),
                std::invalid_argument);
+  // Straight down (rvec of angle π, where refining a Rodrigues vector can diverge) onto four
+  // marks symmetric about the principal point.
+  const CameraModel down(CameraIntrinsics{}, FloorPose{});
+  const std::vector<Eigen::Vector3d> marks(pts.begin(), pts.begin() + 4);
+  const FloorCalibration d = calibrate_floor_points(down.intrinsics(), marks, down.project(marks));
+  EXPECT_LT(d.rms, 1e-6);
+  EXPECT_LT((CameraModel(down.intrinsics(), d.pose).center() - down.center()).norm(), 1e-6);
 
   // A 0.3 m tag lying at the floor origin (a robot of height 0 carrying it at the origin).
   VisionParams v = test::target_vision("apriltag");
