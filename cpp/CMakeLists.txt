@@ -21,6 +21,9 @@ file(GLOB VFO_SIM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/*.cpp)
 list(REMOVE_ITEM VFO_SIM_SOURCES ${VFO_PARAMS_SOURCES})
+# The vision system's parameter struct belongs to the configuration (no OpenCV); the rest of
+# src/vision is vfo::vision.
+list(APPEND VFO_PARAMS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/vision/vision_params.cpp)
 
 add_library(vfo_tracking STATIC ${VFO_TRACKING_SOURCES})
 add_library(vfo::tracking ALIAS vfo_tracking)
@@ -43,6 +46,11 @@ target_link_libraries(vfo_core INTERFACE vfo::tracking vfo::config vfo::sim)
 # The LCM driver (vfo::lcm_driver) links the generated message types and liblcm.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/lcm/CMakeLists.txt)
   add_subdirectory(src/lcm)
+endif()
+# The overhead vision system (vfo::vision: camera model, marker detectors, synthetic camera,
+# calibration) links OpenCV and libapriltag; nothing else does.
+if(NOT DEFINED VFO_BUILD_VISION OR VFO_BUILD_VISION)
+  add_subdirectory(src/vision)
 endif()
 if(VFO_BUILD_PYTHON)
   add_subdirectory(bindings)

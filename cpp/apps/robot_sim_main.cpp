@@ -64,6 +64,12 @@ int main(int argc, char** argv) {
   app.add_option("--blackout", blackouts, "START:DURATION [s]: the camera publishes nothing then (repeatable)");
   app.add_option("--start-utime", start_utime, "utime of the first exposure [us], >= 0 (default: wall clock)")
       ->check(kNonNegative);
+  app.add_option("--camera", options.camera,
+                 "noise: frames from the noise model ([sensor]) on the vision channel; synthetic: the true "
+                 "pose of each exposure on --truth-channel, for vfo-vision --source synthetic to render")
+      ->check(CLI::IsMember({"noise", "synthetic"}))->capture_default_str();
+  app.add_option("--truth-channel", options.truth_channel, "--camera synthetic: channel of the true poses")
+      ->capture_default_str();
   vfo::cli::RealtimeOptions realtime;
   vfo::cli::add_realtime_options(app, realtime);
   if (const int rc = vfo::cli::parse_command_line(app, argc, argv, "vfo-robot-sim"); rc >= 0) return rc;
@@ -80,6 +86,11 @@ int main(int argc, char** argv) {
     if (!ground.empty()) ex.ground = vfo::ground_preset(ground);
     ex.sensor.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : config.seed;
     options.lcm = config.lcm;
+    if (options.camera == "synthetic" && ex.sensor.latency_frames != 0) {
+      // The truth must be the pose at the exposure it stamps; the delay is vfo-vision's own.
+      throw std::invalid_argument("--camera synthetic needs [sensor] latency_frames = 0, got " +
+                                  std::to_string(ex.sensor.latency_frames));
+    }
     options.latency_report = lcm_options.latency_report;
     if (lcm_options.quiet) options.print_period = 0.0;
     vfo::validated(options, params.lockstep);  // before the robot's own checks, as always

@@ -340,6 +340,7 @@ void validate(const ExperimentConfig& config) {
   validate(p.ground);
   validate(p.sensor);
   require_positive("LcmConfig.watchdog_timeout", config.lcm.watchdog_timeout);
+  vision::validate(config.vision);
   validate_schedule(p.schedule);
   RangeChecker checker;
   ExperimentConfig c = config;  // the walk takes mutable fields; the checker only reads them

@@ -26,6 +26,10 @@ const RobotSimDriverOptions& validated(const RobotSimDriverOptions& options, boo
   validate_channels({{"command_channel", c.command_channel}, {"status_channel", c.status_channel}},
                     {{"vision_channel", c.vision_channel}, {"wheel_state_channel", c.wheel_state_channel}});
   if (!options.latency_report.empty()) require_writable_file("latency_report", options.latency_report);
+  if (options.camera != "noise" && options.camera != "synthetic") {
+    throw std::invalid_argument("camera must be 'noise' or 'synthetic', got '" + options.camera + "'");
+  }
+  if (options.camera == "synthetic") validate_channels({{"truth_channel", options.truth_channel}}, {});
   return options;
 }
 
@@ -72,7 +76,21 @@ int RobotSimDriver::run(const volatile std::sig_atomic_t& stop_flag) {
   robot_.check_watchdog(next_tick);  // the command timeout counts from now
   double last_print = next_tick;
   while (stop_flag == 0 && !robot_.finished()) {
-    if (robot_.capture(monotonic_seconds())) lcm_.publish(lc.vision_channel, robot_.vision_pose());
+    if (robot_.capture(monotonic_seconds())) {
+      if (options_.camera == "synthetic") {
+        // The true pose at this exposure; vfo-vision renders, detects and publishes the frame.
+        vfo_lcm::vision_pose_t truth = robot_.vision_pose();
+        const Eigen::Vector3d q = robot_.plant().pose();
+        truth.theta = q[0];
+        truth.x = q[1];
+        truth.y = q[2];
+        truth.valid = 1;
+        truth.quality = 1.0f;
+        lcm_.publish(options_.truth_channel, truth);
+      } else {
+        lcm_.publish(lc.vision_channel, robot_.vision_pose());
+      }
+    }
     lcm_.publish(lc.wheel_state_channel, robot_.wheel_state());
     if (lockstep) {
       for (double now = monotonic_seconds(); stop_flag == 0 && robot_.waiting(now); now = monotonic_seconds()) {

@@ -24,11 +24,15 @@ struct RobotSimDriverOptions {
   double speed = 1.0;
   double print_period = 1.0;   ///< status line period on stderr; ≤ 0: no lines at all [s]
   std::string latency_report;  ///< if not empty, the core's latency report written here on exit
+  /// "noise": frames from the noise model ([sensor]) on the vision channel; "synthetic": the true
+  /// pose of each exposure on truth_channel, for vfo-vision --source synthetic to render.
+  std::string camera = "noise";
+  std::string truth_channel = "VISION_TRUTH";
 };
 
 /// Checks the options a robot in `lockstep` (or real time) runs with; returns `options`.
 /// @throws std::invalid_argument on a bad option: `speed` out of range (`lockstep`: the robot's
-///         mode), a bad or self-looping channel, an unwritable latency_report.
+///         mode), a bad or self-looping channel, an unwritable latency_report, an unknown camera.
 const RobotSimDriverOptions& validated(const RobotSimDriverOptions& options, bool lockstep);
 
 class RobotSimDriver {
