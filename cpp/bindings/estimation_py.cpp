@@ -2,6 +2,7 @@
 #include "vfo/estimation/kalman_axis.hpp"
 #include "vfo/estimation/pose_filter.hpp"
 #include "vfo/estimation/skid_slip_estimator.hpp"
+#include "vfo/estimation/skid_memory.hpp"
 #include "vfo/estimation/skid_slip_observer.hpp"
 
 namespace py = pybind11;
@@ -60,6 +61,30 @@ void bind_estimation(py::module_& m) {
       .fields_from_list()
       .validator([](const SkidSlipObserverParams& p) { validate(p); })
       .done();
+
+  StructBinder<LearningParams>(m, "LearningParams", "Spatial skid memory ([learning], off by default).")
+      .fields_from_list()
+      .validator([](const LearningParams& p) { validate(p); })
+      .done();
+
+  py::class_<SkidMemory>(m, "SkidMemory", "Skid-slip per place of the floor (kernel regression on a grid).")
+      .def(py::init<const LearningParams&, double, double>(), py::arg("params"), py::arg("centre_x"),
+           py::arg("centre_y"))
+      .def("update", &SkidMemory::update, py::arg("pose"), py::arg("local"), py::arg("dt"))
+      .def("query", [](const SkidMemory& s, const Eigen::Vector3d& pose) {
+             const SkidMemorySample q = s.query(pose);
+             return py::make_tuple(q.value, q.confidence);
+           }, py::arg("pose"), "(value [v_sx^l, v_sy^l, omega_s], confidence) at pose [theta, x, y]")
+      .def("save", &SkidMemory::save, py::arg("path"))
+      .def("load", &SkidMemory::load, py::arg("path"))
+      .def("clear", &SkidMemory::clear)
+      .def("weight", &SkidMemory::weight, py::arg("ix"), py::arg("iy"), py::arg("ih"))
+      .def("mean", &SkidMemory::mean, py::arg("ix"), py::arg("iy"), py::arg("ih"))
+      .def_property_readonly("centre_x", &SkidMemory::centre_x)
+      .def_property_readonly("centre_y", &SkidMemory::centre_y)
+      .def_property_readonly("cell_size", &SkidMemory::cell_size)
+      .def_property_readonly("cells", &SkidMemory::cells)
+      .def_property_readonly("heading_bins", &SkidMemory::heading_bins);
 
   StructBinder<SkidSlipEstimate>(m, "SkidSlipEstimate", "Estimate (29)-(33) and its local frame.")
       .field("slip", &SkidSlipEstimate::slip)

@@ -29,6 +29,8 @@ void bind_loop(py::module_& m) {
       .field("velocity_estimate", &TrackingStatus::velocity_estimate)
       .field("acceleration_estimate", &TrackingStatus::acceleration_estimate)
       .field("skid_slip", &TrackingStatus::skid_slip)
+      .field("memory_correction", &TrackingStatus::memory_correction)
+      .field("memory_confidence", &TrackingStatus::memory_confidence)
       .field("control", &TrackingStatus::control)
       .field("command", &TrackingStatus::command)
       .field("counters", &TrackingStatus::counters)

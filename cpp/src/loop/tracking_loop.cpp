@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace vfo {
@@ -37,6 +38,34 @@ Tracker::Law make_law(const TrackingLoopParams& p) {
                               kind + "'");
 }
 
+// The centre of the reference's bounding box over its first 200 s: where the skid memory's grid
+// is centred (a map file brings its own grid).
+Eigen::Vector2d reference_centre(const Trajectory& trajectory) {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (int k = 0; k <= 2000; ++k) {
+    const ReferenceSample r = trajectory.sample(0.1 * k);
+    if (!(std::isfinite(r.x) && std::isfinite(r.y))) continue;
+    lo = lo.cwiseMin(Eigen::Vector2d(r.x, r.y));
+    hi = hi.cwiseMax(Eigen::Vector2d(r.x, r.y));
+  }
+  return lo.allFinite() && hi.allFinite() ? Eigen::Vector2d(0.5 * (lo + hi)) : Eigen::Vector2d::Zero();
+}
+
+// The memory of params.learning, or a minimal empty one while learning is off (no map read).
+SkidMemory make_memory(const Trajectory* trajectory, const LearningParams& learning) {
+  if (!learning.enabled || trajectory == nullptr) {
+    validate(learning);
+    LearningParams off = learning;
+    off.extent = off.cell_size;
+    off.heading_bins = 1;
+    off.map_file.clear();
+    return SkidMemory(off, 0.0, 0.0);
+  }
+  const Eigen::Vector2d c = reference_centre(*trajectory);
+  return SkidMemory(learning, c[0], c[1]);
+}
+
 }  // namespace
 
 TrackingLoop::TrackingLoop(std::shared_ptr<const Trajectory> trajectory,
@@ -49,6 +78,8 @@ TrackingLoop::TrackingLoop(std::shared_ptr<const Trajectory> trajectory,
       use_observer_(params.estimator_kind == "observer"),
       tracker_(make_law(params)),
       wheels_(params.wheels),
+      memory_(make_memory(trajectory_.get(), params.learning)),
+      learning_(params.learning.enabled),
       compensation_(params.compensation) {
   if (!trajectory_) throw std::invalid_argument("TrackingLoop: trajectory must not be null");
   if (!(std::isfinite(params.vision_latency) && params.vision_latency >= 0.0 && params.vision_latency <= 1.0)) {
@@ -141,6 +172,33 @@ Eigen::Vector3d TrackingLoop::predict(double t, const Eigen::Vector3d& pose, dou
   return q;
 }
 
+void TrackingLoop::apply_memory(const Eigen::Vector3d& pose, bool measured, const Eigen::Vector3d& pose_used,
+                                double horizon, SkidSlip& slip) noexcept {
+  const LearningParams& p = params_.learning;
+  const SkidSlip& estimate = status_.skid_slip.slip;
+  const Eigen::Vector2d v_local = rotated(-pose[0], estimate.v_s);
+  const Eigen::Vector3d local(v_local[0], v_local[1], estimate.omega_s);
+  // Where the robot will be `lead` after the law's instant: the reference's displacement over
+  // that time carried from the predicted pose.
+  const ReferenceSample from = trajectory_->sample(status_.tau + horizon);
+  const ReferenceSample to = trajectory_->sample(status_.tau + horizon + p.lead);
+  const Eigen::Vector3d ahead = pose_used + (to.pose() - from.pose());
+  const SkidMemorySample here = memory_.query(pose);
+  const SkidMemorySample there = memory_.query(ahead);
+  const double c = std::min(here.confidence, there.confidence);
+  Eigen::Vector3d delta = there.value - here.value;
+  delta[0] = std::clamp(delta[0], -p.max_correction, p.max_correction);
+  delta[1] = std::clamp(delta[1], -p.max_correction, p.max_correction);
+  delta[2] = std::clamp(delta[2], -p.max_yaw_correction, p.max_yaw_correction);
+  status_.memory_confidence = c;
+  status_.memory_correction = c * delta;
+  if (measured) memory_.update(pose, local, filter_.last_interval());
+  if (compensation_ && c > 0.0) {
+    slip.v_s += rotated(pose_used[0], status_.memory_correction.head<2>());
+    slip.omega_s += status_.memory_correction[2];
+  }
+}
+
 void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose,
                                const Eigen::Vector3d* measured) noexcept {
   if (!t0_set_) {
@@ -166,9 +224,11 @@ void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose,
   if (horizon > 0.0) {
     status_.pose_used = predict(t, pose, horizon, status_.skid_slip, slip);
     const ReferenceSample ahead = trajectory_->sample(status_.tau + horizon);
+    if (learning_) apply_memory(pose, measured != nullptr, status_.pose_used, horizon, slip);
     status_.control = tracker_.compute(ahead, status_.pose_used, slip);
   } else {
     status_.pose_used = pose;
+    if (learning_) apply_memory(pose, measured != nullptr, pose, 0.0, slip);
     status_.control = tracker_.compute(status_.reference, pose, slip);
   }
   status_.command = wheels_.to_wheels(status_.control.u1, status_.control.u2);

@@ -158,6 +158,35 @@ template <typename V> void visit(V& v, SkidSlipObserverParams& p) {
     closed(0.0, 1.5, "an angle below π/2 (the observer's own check)"));
 }
 
+template <typename V> void visit(V& v, LearningParams& p) {
+  v("enabled", p.enabled, "-",
+    "learn the skid-slip per place of the floor and feed it ahead of time (off: the estimator alone)");
+  v("cell_size", p.cell_size, "m", "grid spacing of the skid memory over the floor",
+    closed(1e-3, 10.0, "a millimetre … 10 m (the memory's own check)"));
+  v("extent", p.extent, "m", "side of the square mapped region, centred on the reference's",
+    closed(1e-3, 1e3, "≥ one cell; a lab floor up to 1 km (at most 4095 cells per side)"));
+  v("heading_bins", p.heading_bins, "-", "heading bins over 2π: the skid depends on the direction of travel",
+    closed(1.0, 64.0, "1 … 64 (the memory's own check)"));
+  v("lead", p.lead, "s", "how far ahead of the estimator the memory is read (the estimator's lag)",
+    closed(0.0, 10.0, "≥ 0; beyond 10 s the robot is somewhere else"));
+  v("memory_seconds", p.memory_seconds, "s",
+    "observation weight a place keeps at most: beyond it older laps are forgotten",
+    closed(1e-3, 1e6, "> 0 (the memory's own check)"));
+  v("confident_seconds", p.confident_seconds, "s", "observation weight of a place at full confidence",
+    closed(1e-3, 1e6, "> 0 and ≤ memory_seconds (the memory's own check)"));
+  v("disagreement", p.disagreement, "m/s",
+    "RMS spread of the samples at a place at which its confidence halves",
+    closed(1e-4, 100.0, "> 0 (the memory's own check)"));
+  v("max_share", p.max_share, "-", "largest confidence given to the memory's correction",
+    closed(0.0, 1.0, "a share in [0, 1]"));
+  v("max_correction", p.max_correction, "m/s", "largest correction of the velocity skid per axis",
+    closed(0.0, 100.0, "≥ 0; 100 m/s is no bound"));
+  v("max_yaw_correction", p.max_yaw_correction, "rad/s", "largest correction of the yaw skid",
+    closed(0.0, 100.0, "≥ 0; 100 rad/s is no bound"));
+  v("map_file", p.map_file, "-",
+    "skid map read at start (format in skid_memory.hpp; empty: start empty)");
+}
+
 template <typename V> void visit(V& v, KalmanAxisParams& p) {
   v("sigma_q", p.sigma_q, "m | rad", "process noise σq on the displacement per step (27)",
     closed(0.0, 100.0, "≥ 0; 100 m (rad) per step is no model at all"));
@@ -401,6 +430,8 @@ template <typename V> void visit_config(V& v, ExperimentConfig& c) {
          "paper: (29)–(33) with cautious δ's | observer: extended-state observer");
   if (v.variant(c.experiment.loop.estimator_kind, "paper")) visit(v, c.experiment.loop.paper);
   if (v.variant(c.experiment.loop.estimator_kind, "observer")) visit(v, c.experiment.loop.observer);
+  v.table("learning", "the spatial skid memory: learns the skid per place, feeds it ahead (off in the paper)");
+  visit(v, c.experiment.loop.learning);
   v.table("filter.theta", "Kalman filter of θ (27)–(28)");
   visit(v, c.experiment.loop.filter.theta);
   v.table("filter.position", "Kalman filters of x and y (27)–(28)");
@@ -449,6 +480,7 @@ template <typename V> void visit_members(V& v, TrackingLoopParams& p) {
   v.member("estimator_kind", p.estimator_kind, "the skid-slip estimator: one of ESTIMATOR_KINDS");
   v.member("paper", p.paper, "the paper's estimator (29)–(33) (estimator_kind 'paper')");
   v.member("observer", p.observer, "the extended-state observer (estimator_kind 'observer')");
+  v.member("learning", p.learning, "the spatial skid memory (off by default)");
   v.member("wheels", p.wheels, "the controller's wheel model and command limit");
   visit_loop(v, p);
 }

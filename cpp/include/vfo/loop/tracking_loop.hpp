@@ -14,6 +14,7 @@
 #include "vfo/control/tracker.hpp"
 #include "vfo/control/wheel_mapping.hpp"
 #include "vfo/estimation/pose_filter.hpp"
+#include "vfo/estimation/skid_memory.hpp"
 #include "vfo/estimation/skid_slip_estimator.hpp"
 #include "vfo/estimation/skid_slip_observer.hpp"
 #include "vfo/loop/command_history.hpp"
@@ -42,6 +43,9 @@ struct TrackingLoopParams {
   std::string estimator_kind = "observer";
   SkidSlipEstimatorParams paper{};
   SkidSlipObserverParams observer{};
+  /// The spatial skid memory (skid_memory.hpp): off by default; on, the law's feed-forward
+  /// anticipates the skid the estimator attributed to the coming place on earlier laps.
+  LearningParams learning{};
   WheelParams wheels{};
   /// Feed the controller the filter's pose estimate instead of the measured pose. Default false:
   /// as in the paper (Fig. 3) the Kalman filters serve velocity estimation and the controller sees
@@ -84,6 +88,10 @@ struct TrackingStatus {
   Eigen::Vector3d velocity_estimate = Eigen::Vector3d::Zero();      ///< ẑ_iv
   Eigen::Vector3d acceleration_estimate = Eigen::Vector3d::Zero();  ///< ẑ_ia
   SkidSlipEstimate skid_slip{};     ///< the estimator's output, computed whether or not it is used
+  /// The skid memory's correction c·sat(M(ahead) − M(here)) in the robot frame [v_sx^l, v_sy^l,
+  /// ω_s] (zero with learning off; added to the fed-back estimate only while compensating).
+  Eigen::Vector3d memory_correction = Eigen::Vector3d::Zero();
+  double memory_confidence = 0.0;   ///< its confidence c ∈ [0, max_share]
   /// Tracker output (u1, u2 before rescaling); the VFO-only signals are zero for the baselines
   /// (see Tracker::compute).
   VfoOutput control{};
@@ -107,7 +115,8 @@ class TrackingLoop {
   bool compensation() const { return compensation_; }
   /// Fixes the reference start time t0 (otherwise the first frame's time).
   void set_reference_start(double t0) noexcept;
-  /// Back to the state after construction (compensator state and explicit t0 kept).
+  /// Back to the state after construction (compensator state, explicit t0 and what the skid
+  /// memory learned about the floor kept).
   void reset() noexcept;
 
   const TrackingStatus& status() const { return status_; }
@@ -117,6 +126,8 @@ class TrackingLoop {
   const PoseFilter& filter() const { return filter_; }
   const SkidSlipObserver& observer() const { return observer_; }
   const Tracker& tracker() const { return tracker_; }
+  /// The skid memory (a minimal empty grid while learning is off).
+  const SkidMemory& memory() const { return memory_; }
 
  private:
   /// `measured`: this frame's vision pose (θ unwrapped), nullptr for a missing frame.
@@ -130,6 +141,12 @@ class TrackingLoop {
   bool use_observer_;
   Tracker tracker_;
   WheelMapping wheels_;
+  SkidMemory memory_;
+  bool learning_;
+  /// Learns the estimate at the frame's pose and adds the memory's anticipation to `slip` (the
+  /// estimate fed to the law at `pose_used`, `horizon` ahead of the frame).
+  void apply_memory(const Eigen::Vector3d& pose, bool measured, const Eigen::Vector3d& pose_used,
+                    double horizon, SkidSlip& slip) noexcept;
   /// The pose at exposure time t carried forward by `horizon` over the commands applied meanwhile
   /// (from t on) and the last one after them, with the skid-slip `estimate` added (its
   /// robot-fixed part turning with the robot); `slip` becomes the estimate at the predicted heading.

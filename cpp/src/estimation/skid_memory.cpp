@@ -1,0 +1,238 @@
+#include "vfo/estimation/skid_memory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "vfo/util/validate.hpp"
+
+namespace vfo {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+constexpr int kMaxCellsPerSide = 4096;
+constexpr int kMaxHeadingBins = 64;
+
+}  // namespace
+
+void validate(const LearningParams& p) {
+  require_in_range("LearningParams.cell_size", p.cell_size, 1e-3, 10.0);
+  require_in_range("LearningParams.extent", p.extent, p.cell_size, 1e3);
+  if (p.extent / p.cell_size > kMaxCellsPerSide - 1) {
+    throw std::invalid_argument("LearningParams.extent / cell_size must be at most " +
+                                std::to_string(kMaxCellsPerSide - 1) + " cells, got " +
+                                std::to_string(p.extent / p.cell_size));
+  }
+  if (p.heading_bins < 1 || p.heading_bins > kMaxHeadingBins) {
+    throw std::invalid_argument("LearningParams.heading_bins must be in [1, 64], got " +
+                                std::to_string(p.heading_bins));
+  }
+  require_in_range("LearningParams.lead", p.lead, 0.0, 10.0);
+  require_in_range("LearningParams.memory_seconds", p.memory_seconds, 1e-3, 1e6);
+  require_in_range("LearningParams.confident_seconds", p.confident_seconds, 1e-3, p.memory_seconds);
+  require_in_range("LearningParams.disagreement", p.disagreement, 1e-4, 100.0);
+  require_in_range("LearningParams.max_share", p.max_share, 0.0, 1.0);
+  require_in_range("LearningParams.max_correction", p.max_correction, 0.0, 100.0);
+  require_in_range("LearningParams.max_yaw_correction", p.max_yaw_correction, 0.0, 100.0);
+}
+
+SkidMemory::SkidMemory(const LearningParams& params, double centre_x, double centre_y) : params_(params) {
+  validate(params);
+  require_finite("SkidMemory centre_x", centre_x);
+  require_finite("SkidMemory centre_y", centre_y);
+  const int n = static_cast<int>(std::lround(params.extent / params.cell_size)) + 1;
+  resize_grid(centre_x, centre_y, params.cell_size, n, params.heading_bins);
+  if (!params.map_file.empty()) load(params.map_file);
+}
+
+void SkidMemory::resize_grid(double cx, double cy, double cell, int n, int nh) {
+  cx_ = cx;
+  cy_ = cy;
+  cell_ = cell;
+  n_ = n;
+  nh_ = nh;
+  cells_.assign(static_cast<std::size_t>(n) * n * nh, Cell{});
+}
+
+void SkidMemory::clear() noexcept { std::fill(cells_.begin(), cells_.end(), Cell{}); }
+
+bool SkidMemory::corners(const Eigen::Vector3d& pose, Corners& c) const noexcept {
+  if (!pose.allFinite()) return false;
+  const double half = 0.5 * (n_ - 1);
+  const double fx = (pose[1] - cx_) / cell_ + half;
+  const double fy = (pose[2] - cy_) / cell_ + half;
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < n_ - 1 && fy < n_ - 1)) return false;
+  double th = std::fmod(pose[0], kTwoPi);
+  if (th < 0.0) th += kTwoPi;
+  const double fh = th / kTwoPi * nh_;
+  const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
+  int ih0 = static_cast<int>(fh);
+  const double ax = fx - ix, ay = fy - iy, ah = fh - ih0;
+  ih0 %= nh_;
+  const int ih1 = (ih0 + 1) % nh_;
+  int k = 0;
+  for (int dh = 0; dh < 2; ++dh) {
+    const int ih = dh == 0 ? ih0 : ih1;
+    const double wh = dh == 0 ? 1.0 - ah : ah;
+    for (int dy = 0; dy < 2; ++dy) {
+      const double wy = dy == 0 ? 1.0 - ay : ay;
+      for (int dx = 0; dx < 2; ++dx) {
+        const double wx = dx == 0 ? 1.0 - ax : ax;
+        c.index[k] = (ih * n_ + iy + dy) * n_ + ix + dx;
+        c.weight[k] = wx * wy * wh;
+        ++k;
+      }
+    }
+  }
+  return true;
+}
+
+void SkidMemory::update(const Eigen::Vector3d& pose, const Eigen::Vector3d& local, double dt) noexcept {
+  if (!(local.allFinite() && std::isfinite(dt) && dt > 0.0)) return;
+  Corners c;
+  if (!corners(pose, c)) return;
+  for (int k = 0; k < 8; ++k) {
+    const double w = c.weight[k] * dt;
+    if (w <= 0.0) continue;
+    Cell& cell = cells_[static_cast<std::size_t>(c.index[k])];
+    cell.w += w;
+    for (int j = 0; j < 3; ++j) {
+      cell.s[j] += w * local[j];
+      cell.q[j] += w * local[j] * local[j];
+    }
+    if (cell.w > params_.memory_seconds) {
+      const double scale = params_.memory_seconds / cell.w;
+      cell.w = params_.memory_seconds;
+      for (int j = 0; j < 3; ++j) {
+        cell.s[j] *= scale;
+        cell.q[j] *= scale;
+      }
+    }
+  }
+}
+
+SkidMemorySample SkidMemory::query(const Eigen::Vector3d& pose) const noexcept {
+  SkidMemorySample out;
+  Corners c;
+  if (!corners(pose, c)) return out;
+  double w = 0.0;
+  double s[3] = {0.0, 0.0, 0.0};
+  double q[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 8; ++k) {
+    const Cell& cell = cells_[static_cast<std::size_t>(c.index[k])];
+    w += c.weight[k] * cell.w;
+    for (int j = 0; j < 3; ++j) {
+      s[j] += c.weight[k] * cell.s[j];
+      q[j] += c.weight[k] * cell.q[j];
+    }
+  }
+  if (!(w > 1e-9)) return out;
+  double spread = 0.0;  // variance of the velocity skid over the samples here [m²/s²]
+  for (int j = 0; j < 3; ++j) {
+    out.value[j] = s[j] / w;
+    if (j < 2) spread += std::max(0.0, q[j] / w - out.value[j] * out.value[j]);
+  }
+  const double d2 = params_.disagreement * params_.disagreement;
+  out.confidence = params_.max_share * std::min(1.0, w / params_.confident_seconds) / (1.0 + spread / d2);
+  return out;
+}
+
+Eigen::Vector3d SkidMemory::mean(int ix, int iy, int ih) const {
+  const Cell& c = cell(ix, iy, ih);
+  if (!(c.w > 0.0)) return Eigen::Vector3d::Zero();
+  return Eigen::Vector3d(c.s[0], c.s[1], c.s[2]) / c.w;
+}
+
+void SkidMemory::save(const std::string& path) const {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("SkidMemory::save: cannot write '" + path + "'");
+  char line[512];
+  out << "vfo-skid-memory 1\n";
+  out << "# grid <centre_x> <centre_y> <cell_size> <cells per side> <heading_bins>\n";
+  std::snprintf(line, sizeof line, "grid %.17g %.17g %.17g %d %d\n", cx_, cy_, cell_, n_, nh_);
+  out << line;
+  out << "# <ix> <iy> <ih> <W> <S_vx> <S_vy> <S_w> <Q_vx> <Q_vy> <Q_w>\n";
+  for (int ih = 0; ih < nh_; ++ih) {
+    for (int iy = 0; iy < n_; ++iy) {
+      for (int ix = 0; ix < n_; ++ix) {
+        const Cell& c = cell(ix, iy, ih);
+        if (!(c.w > 0.0)) continue;
+        std::snprintf(line, sizeof line, "%d %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", ix, iy, ih, c.w,
+                      c.s[0], c.s[1], c.s[2], c.q[0], c.q[1], c.q[2]);
+        out << line;
+      }
+    }
+  }
+  if (!out) throw std::runtime_error("SkidMemory::save: writing '" + path + "' failed");
+}
+
+void SkidMemory::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("LearningParams.map_file: cannot read '" + path + "'");
+  const auto bad = [&](int line_no, const std::string& why) {
+    return std::invalid_argument("LearningParams.map_file '" + path + "' line " + std::to_string(line_no) + ": " +
+                                 why);
+  };
+  std::string line;
+  int line_no = 0;
+  bool header = false, grid = false;
+  std::vector<Cell> cells;
+  int n = 0, nh = 0;
+  double cx = 0.0, cy = 0.0, cell = 0.0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    if (!header) {
+      std::string magic;
+      int version = 0;
+      if (!(is >> magic >> version) || magic != "vfo-skid-memory" || version != 1) {
+        throw bad(line_no, "expected 'vfo-skid-memory 1'");
+      }
+      header = true;
+      continue;
+    }
+    if (!grid) {
+      std::string word;
+      if (!(is >> word >> cx >> cy >> cell >> n >> nh) || word != "grid" || !std::isfinite(cx) ||
+          !std::isfinite(cy) || !(cell >= 1e-3 && cell <= 10.0) || n < 2 || n > kMaxCellsPerSide || nh < 1 ||
+          nh > kMaxHeadingBins) {
+        throw bad(line_no, "expected 'grid <centre_x> <centre_y> <cell_size in [1e-3, 10]> <cells in [2, 4096]> "
+                           "<heading_bins in [1, 64]>'");
+      }
+      cells.assign(static_cast<std::size_t>(n) * n * nh, Cell{});
+      grid = true;
+      continue;
+    }
+    int ix = 0, iy = 0, ih = 0;
+    Cell c;
+    if (!(is >> ix >> iy >> ih >> c.w >> c.s[0] >> c.s[1] >> c.s[2] >> c.q[0] >> c.q[1] >> c.q[2])) {
+      throw bad(line_no, "expected '<ix> <iy> <ih> <W> <S_vx> <S_vy> <S_w> <Q_vx> <Q_vy> <Q_w>'");
+    }
+    if (ix < 0 || iy < 0 || ih < 0 || ix >= n || iy >= n || ih >= nh) throw bad(line_no, "cell index off the grid");
+    bool finite = std::isfinite(c.w) && c.w >= 0.0;
+    for (int j = 0; j < 3; ++j) finite = finite && std::isfinite(c.s[j]) && std::isfinite(c.q[j]) && c.q[j] >= 0.0;
+    if (!finite) throw bad(line_no, "weights must be finite and >= 0, sums finite");
+    if (c.w > params_.memory_seconds) {  // the same cap as update()
+      const double scale = params_.memory_seconds / c.w;
+      c.w = params_.memory_seconds;
+      for (int j = 0; j < 3; ++j) {
+        c.s[j] *= scale;
+        c.q[j] *= scale;
+      }
+    }
+    cells[(static_cast<std::size_t>(ih) * n + iy) * n + ix] = c;
+  }
+  if (!grid) throw bad(line_no, header ? "no 'grid' line" : "empty file");
+  cx_ = cx;
+  cy_ = cy;
+  cell_ = cell;
+  n_ = n;
+  nh_ = nh;
+  cells_ = std::move(cells);
+}
+
+}  // namespace vfo
