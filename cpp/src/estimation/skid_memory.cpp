@@ -31,8 +31,9 @@ void validate(const LearningParams& p) {
                                 std::to_string(p.heading_bins));
   }
   require_in_range("LearningParams.lead", p.lead, 0.0, 10.0);
-  require_in_range("LearningParams.memory_seconds", p.memory_seconds, 1e-3, 1e6);
-  require_in_range("LearningParams.confident_seconds", p.confident_seconds, 1e-3, p.memory_seconds);
+  require_in_range("LearningParams.smoothing_window", p.smoothing_window, 1e-3, 1.0);
+  require_in_range("LearningParams.memory_passes", p.memory_passes, 1e-3, 1e6);
+  require_in_range("LearningParams.confident_passes", p.confident_passes, 1e-3, p.memory_passes);
   require_in_range("LearningParams.disagreement", p.disagreement, 1e-4, 100.0);
   require_in_range("LearningParams.max_share", p.max_share, 0.0, 1.0);
   require_in_range("LearningParams.max_correction", p.max_correction, 0.0, 100.0);
@@ -90,8 +91,10 @@ bool SkidMemory::corners(const Eigen::Vector3d& pose, Corners& c) const noexcept
   return true;
 }
 
-void SkidMemory::update(const Eigen::Vector3d& pose, const Eigen::Vector3d& local, double dt) noexcept {
-  if (!(local.allFinite() && std::isfinite(dt) && dt > 0.0)) return;
+void SkidMemory::update(const Eigen::Vector3d& pose, const Eigen::Vector3d& local, const Eigen::Vector3d& skid,
+                        double distance) noexcept {
+  if (!(local.allFinite() && skid.allFinite() && std::isfinite(distance) && distance > 0.0)) return;
+  const double dt = std::min(distance / cell_, 1.0);  // passes; a jump of more than a cell counts one
   Corners c;
   if (!corners(pose, c)) return;
   for (int k = 0; k < 8; ++k) {
@@ -102,13 +105,15 @@ void SkidMemory::update(const Eigen::Vector3d& pose, const Eigen::Vector3d& loca
     for (int j = 0; j < 3; ++j) {
       cell.s[j] += w * local[j];
       cell.q[j] += w * local[j] * local[j];
+      cell.k[j] += w * skid[j];
     }
-    if (cell.w > params_.memory_seconds) {
-      const double scale = params_.memory_seconds / cell.w;
-      cell.w = params_.memory_seconds;
+    if (cell.w > params_.memory_passes) {
+      const double scale = params_.memory_passes / cell.w;
+      cell.w = params_.memory_passes;
       for (int j = 0; j < 3; ++j) {
         cell.s[j] *= scale;
         cell.q[j] *= scale;
+        cell.k[j] *= scale;
       }
     }
   }
@@ -121,22 +126,25 @@ SkidMemorySample SkidMemory::query(const Eigen::Vector3d& pose) const noexcept {
   double w = 0.0;
   double s[3] = {0.0, 0.0, 0.0};
   double q[3] = {0.0, 0.0, 0.0};
+  double kk[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < 8; ++k) {
     const Cell& cell = cells_[static_cast<std::size_t>(c.index[k])];
     w += c.weight[k] * cell.w;
     for (int j = 0; j < 3; ++j) {
       s[j] += c.weight[k] * cell.s[j];
       q[j] += c.weight[k] * cell.q[j];
+      kk[j] += c.weight[k] * cell.k[j];
     }
   }
   if (!(w > 1e-9)) return out;
   double spread = 0.0;  // variance of the velocity skid over the samples here [m²/s²]
   for (int j = 0; j < 3; ++j) {
     out.value[j] = s[j] / w;
+    out.skid[j] = kk[j] / w;
     if (j < 2) spread += std::max(0.0, q[j] / w - out.value[j] * out.value[j]);
   }
   const double d2 = params_.disagreement * params_.disagreement;
-  out.confidence = params_.max_share * std::min(1.0, w / params_.confident_seconds) / (1.0 + spread / d2);
+  out.confidence = params_.max_share * std::min(1.0, w / params_.confident_passes) / (1.0 + spread / d2);
   return out;
 }
 
@@ -154,14 +162,15 @@ void SkidMemory::save(const std::string& path) const {
   out << "# grid <centre_x> <centre_y> <cell_size> <cells per side> <heading_bins>\n";
   std::snprintf(line, sizeof line, "grid %.17g %.17g %.17g %d %d\n", cx_, cy_, cell_, n_, nh_);
   out << line;
-  out << "# <ix> <iy> <ih> <W> <S_vx> <S_vy> <S_w> <Q_vx> <Q_vy> <Q_w>\n";
+  out << "# <ix> <iy> <ih> <W> <S_vx> <S_vy> <S_w> <Q_vx> <Q_vy> <Q_w> <K_vx> <K_vy> <K_w>\n";
   for (int ih = 0; ih < nh_; ++ih) {
     for (int iy = 0; iy < n_; ++iy) {
       for (int ix = 0; ix < n_; ++ix) {
         const Cell& c = cell(ix, iy, ih);
         if (!(c.w > 0.0)) continue;
-        std::snprintf(line, sizeof line, "%d %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", ix, iy, ih, c.w,
-                      c.s[0], c.s[1], c.s[2], c.q[0], c.q[1], c.q[2]);
+        std::snprintf(line, sizeof line,
+                      "%d %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", ix, iy, ih,
+                      c.w, c.s[0], c.s[1], c.s[2], c.q[0], c.q[1], c.q[2], c.k[0], c.k[1], c.k[2]);
         out << line;
       }
     }
@@ -209,19 +218,23 @@ void SkidMemory::load(const std::string& path) {
     }
     int ix = 0, iy = 0, ih = 0;
     Cell c;
-    if (!(is >> ix >> iy >> ih >> c.w >> c.s[0] >> c.s[1] >> c.s[2] >> c.q[0] >> c.q[1] >> c.q[2])) {
-      throw bad(line_no, "expected '<ix> <iy> <ih> <W> <S_vx> <S_vy> <S_w> <Q_vx> <Q_vy> <Q_w>'");
+    if (!(is >> ix >> iy >> ih >> c.w >> c.s[0] >> c.s[1] >> c.s[2] >> c.q[0] >> c.q[1] >> c.q[2] >> c.k[0] >>
+          c.k[1] >> c.k[2])) {
+      throw bad(line_no, "expected '<ix> <iy> <ih> <W> <S_vx> <S_vy> <S_w> <Q_vx> <Q_vy> <Q_w> <K_vx> <K_vy> <K_w>'");
     }
     if (ix < 0 || iy < 0 || ih < 0 || ix >= n || iy >= n || ih >= nh) throw bad(line_no, "cell index off the grid");
     bool finite = std::isfinite(c.w) && c.w >= 0.0;
-    for (int j = 0; j < 3; ++j) finite = finite && std::isfinite(c.s[j]) && std::isfinite(c.q[j]) && c.q[j] >= 0.0;
+    for (int j = 0; j < 3; ++j) {
+      finite = finite && std::isfinite(c.s[j]) && std::isfinite(c.q[j]) && c.q[j] >= 0.0 && std::isfinite(c.k[j]);
+    }
     if (!finite) throw bad(line_no, "weights must be finite and >= 0, sums finite");
-    if (c.w > params_.memory_seconds) {  // the same cap as update()
-      const double scale = params_.memory_seconds / c.w;
-      c.w = params_.memory_seconds;
+    if (c.w > params_.memory_passes) {  // the same cap as update()
+      const double scale = params_.memory_passes / c.w;
+      c.w = params_.memory_passes;
       for (int j = 0; j < 3; ++j) {
         c.s[j] *= scale;
         c.q[j] *= scale;
+        c.k[j] *= scale;
       }
     }
     cells[(static_cast<std::size_t>(ih) * n + iy) * n + ix] = c;

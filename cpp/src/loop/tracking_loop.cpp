@@ -104,6 +104,8 @@ void TrackingLoop::reset() noexcept {
   observer_.reset();
   tracker_.reset();
   history_.clear();
+  learned_head_ = 0;
+  learned_size_ = 0;
   t0_set_ = t0_fixed_;
   status_ = TrackingStatus{};
 }
@@ -172,31 +174,80 @@ Eigen::Vector3d TrackingLoop::predict(double t, const Eigen::Vector3d& pose, dou
   return q;
 }
 
-void TrackingLoop::apply_memory(const Eigen::Vector3d& pose, bool measured, const Eigen::Vector3d& pose_used,
-                                double horizon, SkidSlip& slip) noexcept {
+void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used, double horizon,
+                                SkidSlip& slip) noexcept {
   const LearningParams& p = params_.learning;
-  const SkidSlip& estimate = status_.skid_slip.slip;
-  const Eigen::Vector2d v_local = rotated(-pose[0], estimate.v_s);
-  const Eigen::Vector3d local(v_local[0], v_local[1], estimate.omega_s);
-  // Where the robot will be `lead` after the law's instant: the reference's displacement over
-  // that time carried from the predicted pose.
-  const ReferenceSample from = trajectory_->sample(status_.tau + horizon);
-  const ReferenceSample to = trajectory_->sample(status_.tau + horizon + p.lead);
-  const Eigen::Vector3d ahead = pose_used + (to.pose() - from.pose());
-  const SkidMemorySample here = memory_.query(pose);
-  const SkidMemorySample there = memory_.query(ahead);
-  const double c = std::min(here.confidence, there.confidence);
-  Eigen::Vector3d delta = there.value - here.value;
+  if (measured != nullptr) {
+    const SkidSlip& estimate = status_.skid_slip.slip;
+    const Eigen::Vector2d v_local = rotated(-(*measured)[0], estimate.v_s);
+    LearnedFrame frame{status_.t, *measured, Eigen::Vector3d(v_local[0], v_local[1], estimate.omega_s),
+                       std::abs(history_.at(status_.t)[1]) * filter_.last_interval()};
+    if (learned_size_ == kLearnedFrames) {
+      learned_head_ = (learned_head_ + 1) % kLearnedFrames;
+      --learned_size_;
+    }
+    learned_[(learned_head_ + learned_size_) % kLearnedFrames] = frame;
+    ++learned_size_;
+    // The window [a, b] ending at this frame: the skid the robot really had over it is the
+    // measured displacement minus the commanded one (non-causal for its centre frame c: no lag).
+    std::size_t first = learned_size_ - 1;
+    while (first > 0 && learned_[(learned_head_ + first - 1) % kLearnedFrames].t >= status_.t - p.smoothing_window) {
+      --first;
+    }
+    const LearnedFrame& a = learned_[(learned_head_ + first) % kLearnedFrames];
+    const LearnedFrame& b = learned_[(learned_head_ + learned_size_ - 1) % kLearnedFrames];
+    const LearnedFrame& c = learned_[(learned_head_ + (first + learned_size_ - 1) / 2) % kLearnedFrames];
+    const double span = b.t - a.t;
+    if (span >= 0.5 * p.smoothing_window && a.t >= history_.oldest_start()) {
+      Eigen::Vector3d q = a.pose;
+      history_.for_each_piece(a.t, b.t, [&](double from, double to, const Eigen::Vector2d& u) {
+        const double h = to - from;
+        const double half = 0.5 * h * u[0];
+        const double chord = std::abs(half) < 1e-6 ? 1.0 : std::sin(half) / half;
+        const double mid = q[0] + half;
+        q[0] += h * u[0];
+        q[1] += h * u[1] * chord * std::cos(mid);
+        q[2] += h * u[1] * chord * std::sin(mid);
+      });
+      const Eigen::Vector3d skid = (b.pose - q) / span;  // [ω_s, v_sx, v_sy], world frame
+      const Eigen::Vector2d skid_local = rotated(-c.pose[0], skid.tail<2>());
+      const Eigen::Vector3d error = Eigen::Vector3d(skid_local[0], skid_local[1], skid[0]) - c.estimate;
+      memory_.update(c.pose, error, Eigen::Vector3d(skid_local[0], skid_local[1], skid[0]), c.distance);
+    }
+  }
+  // The correction at the pose where the law's command will act (`lead` further along the
+  // reference), and the change of the learned skid along the path about it (the rate at which the
+  // skid the robot meets changes: what v̇_s of a fixed skid model misses).
+  const double d = p.smoothing_window;
+  const ReferenceSample now = trajectory_->sample(status_.tau + horizon);
+  const Eigen::Vector3d at = pose_used + (trajectory_->sample(status_.tau + horizon + p.lead).pose() - now.pose());
+  const SkidMemorySample m = memory_.query(at);
+  status_.memory_confidence = m.confidence;
+  if (!(m.confidence > 0.0)) {
+    status_.memory_correction.setZero();
+    return;
+  }
+  Eigen::Vector3d delta = m.value;
   delta[0] = std::clamp(delta[0], -p.max_correction, p.max_correction);
   delta[1] = std::clamp(delta[1], -p.max_correction, p.max_correction);
   delta[2] = std::clamp(delta[2], -p.max_yaw_correction, p.max_yaw_correction);
-  status_.memory_confidence = c;
-  status_.memory_correction = c * delta;
-  if (measured) memory_.update(pose, local, filter_.last_interval());
-  if (compensation_ && c > 0.0) {
-    slip.v_s += rotated(pose_used[0], status_.memory_correction.head<2>());
-    slip.omega_s += status_.memory_correction[2];
-  }
+  status_.memory_correction = m.confidence * delta;
+  if (!compensation_) return;
+  const Eigen::Vector3d back = at + (trajectory_->sample(status_.tau + horizon + p.lead - 0.5 * d).pose() - now.pose());
+  const Eigen::Vector3d front = at + (trajectory_->sample(status_.tau + horizon + p.lead + 0.5 * d).pose() - now.pose());
+  const SkidMemorySample m0 = memory_.query(back);
+  const SkidMemorySample m1 = memory_.query(front);
+  const double c = std::min({m.confidence, m0.confidence, m1.confidence});
+  slip.v_s += rotated(pose_used[0], status_.memory_correction.head<2>());
+  slip.omega_s += status_.memory_correction[2];
+  // v̇_s* = θ' J v_s* + R(θ) d/dt v_s^l, the last from the learned skid along the path; blended
+  // with the estimator's own by the confidence.
+  const double heading_rate = now.u1 + slip.omega_s;
+  const Eigen::Vector2d rate_local = (m1.skid - m0.skid).head<2>() / d;
+  const Eigen::Vector2d learned_rate =
+      heading_rate * Eigen::Vector2d(-slip.v_s[1], slip.v_s[0]) + rotated(pose_used[0], rate_local);
+  slip.dv_s = (1.0 - c) * slip.dv_s + c * learned_rate;
+  slip.dv_s_du2 = (1.0 - c) * slip.dv_s_du2;
 }
 
 void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose,
@@ -224,11 +275,11 @@ void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose,
   if (horizon > 0.0) {
     status_.pose_used = predict(t, pose, horizon, status_.skid_slip, slip);
     const ReferenceSample ahead = trajectory_->sample(status_.tau + horizon);
-    if (learning_) apply_memory(pose, measured != nullptr, status_.pose_used, horizon, slip);
+    if (learning_) apply_memory(measured, status_.pose_used, horizon, slip);
     status_.control = tracker_.compute(ahead, status_.pose_used, slip);
   } else {
     status_.pose_used = pose;
-    if (learning_) apply_memory(pose, measured != nullptr, pose, 0.0, slip);
+    if (learning_) apply_memory(measured, pose, 0.0, slip);
     status_.control = tracker_.compute(status_.reference, pose, slip);
   }
   status_.command = wheels_.to_wheels(status_.control.u1, status_.control.u2);

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "vfo/config/experiment_config.hpp"
@@ -54,6 +56,14 @@ ExperimentConfig config_on(const std::string& ground, bool learning) {
   ExperimentConfig c = default_experiment_config();
   c.experiment.ground = ground_preset(ground);
   c.experiment.loop.learning.enabled = learning;
+  auto& L = c.experiment.loop.learning;
+  if (const char* e = std::getenv("L_LEAD")) L.lead = std::atof(e);
+  if (const char* e = std::getenv("L_MEM")) L.memory_passes = std::atof(e);
+  if (const char* e = std::getenv("L_CONF")) L.confident_passes = std::atof(e);
+  if (const char* e = std::getenv("L_CELL")) L.cell_size = std::atof(e);
+  if (const char* e = std::getenv("L_DIS")) L.disagreement = std::atof(e);
+  if (const char* e = std::getenv("L_BINS")) L.heading_bins = std::atoi(e);
+  if (const char* e = std::getenv("L_WIN")) L.smoothing_window = std::atof(e);
   return c;
 }
 
@@ -69,6 +79,56 @@ TEST(SkidLearning, Measure) {
                   r.on * 1e3, r.off * 1e3, r.ratio());
     }
   }
+}
+
+}  // namespace
+}  // namespace vfo
+
+namespace vfo {
+namespace {
+
+// The kinematic plant (2) on the paper's circle with noisy 64 Hz vision (σ 1 mm, 5 mrad) and a
+// lateral skid varying once per lap, 0.1 sin(ω_lap t) m/s: RMS ‖e*‖ over [seconds − 10, seconds).
+double kinematic_per_lap(bool learning, double seconds = 30.0, bool verbose = false) {
+  auto circle = std::make_shared<CircleTrajectory>();
+  const double lap = CircleParams{}.speed / CircleParams{}.radius;  // [rad/s]
+  TrackingLoopParams params;
+  params.learning.enabled = learning;
+  if (const char* e = std::getenv("L_LEAD")) params.learning.lead = std::atof(e);
+  if (const char* e = std::getenv("L_WIN")) params.learning.smoothing_window = std::atof(e);
+  TrackingLoop loop(circle, params);
+  KinematicPlant plant({}, [lap](double t, const Eigen::Vector3d& q, const Eigen::Vector2d&) {
+    const double lateral = 0.1 * std::sin(lap * t);
+    return Eigen::Vector3d(0.0, -std::sin(q[0]) * lateral, std::cos(q[0]) * lateral);
+  });
+  plant.reset(circle->sample(0.0).pose());
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal;
+  const double T = 1.0 / 64.0;
+  double sq = 0.0;
+  int n_sq = 0;
+  for (int n = 0; n * T < seconds; ++n) {
+    const Eigen::Vector3d q = plant.pose();
+    const TrackingStatus& s =
+        loop.step(n * T, q[0] + 5e-3 * normal(rng), q[1] + 1e-3 * normal(rng), q[2] + 1e-3 * normal(rng));
+    if (n * T >= seconds - 10.0) {
+      const ReferenceSample r = circle->sample(n * T);
+      sq += (r.x - q[1]) * (r.x - q[1]) + (r.y - q[2]) * (r.y - q[2]);
+      ++n_sq;
+    }
+    if (verbose && n % 8 == 0 && n * T > seconds - 2.1) {
+      std::printf("t %.3f true %.4f est %.4f corr %.4f c %.2f\n", n * T, 0.1 * std::sin(lap * n * T),
+                  s.skid_slip.v_s_local[1], s.memory_correction[1], s.memory_confidence);
+    }
+    plant.set_input(s.command.u_applied[0], s.command.u_applied[1]);
+    plant.advance(T);
+  }
+  return std::sqrt(sq / n_sq);
+}
+
+TEST(SkidLearning, MeasureKinematic) {
+  std::printf("kinematic per-lap: off %.2f mm, on %.2f mm\n", kinematic_per_lap(false) * 1e3,
+              kinematic_per_lap(true, 30.0, true) * 1e3);
 }
 
 }  // namespace

@@ -167,13 +167,16 @@ template <typename V> void visit(V& v, LearningParams& p) {
     closed(1e-3, 1e3, "≥ one cell; a lab floor up to 1 km (at most 4095 cells per side)"));
   v("heading_bins", p.heading_bins, "-", "heading bins over 2π: the skid depends on the direction of travel",
     closed(1.0, 64.0, "1 … 64 (the memory's own check)"));
-  v("lead", p.lead, "s", "how far ahead of the estimator the memory is read (the estimator's lag)",
+  v("lead", p.lead, "s", "how much further along the reference than the law's instant the memory is read",
     closed(0.0, 10.0, "≥ 0; beyond 10 s the robot is somewhere else"));
-  v("memory_seconds", p.memory_seconds, "s",
-    "observation weight a place keeps at most: beyond it older laps are forgotten",
+  v("smoothing_window", p.smoothing_window, "s",
+    "window over which the skid really had is measured after the fact (displacement minus commanded)",
+    closed(1e-3, 1.0, "a frame … a second (the memory's own check)"));
+  v("memory_passes", p.memory_passes, "passes",
+    "weight a place keeps at most (passes over it): beyond it older laps are forgotten",
     closed(1e-3, 1e6, "> 0 (the memory's own check)"));
-  v("confident_seconds", p.confident_seconds, "s", "observation weight of a place at full confidence",
-    closed(1e-3, 1e6, "> 0 and ≤ memory_seconds (the memory's own check)"));
+  v("confident_passes", p.confident_passes, "passes", "weight of a place at full confidence",
+    closed(1e-3, 1e6, "> 0 and ≤ memory_passes (the memory's own check)"));
   v("disagreement", p.disagreement, "m/s",
     "RMS spread of the samples at a place at which its confidence halves",
     closed(1e-4, 100.0, "> 0 (the memory's own check)"));

@@ -9,9 +9,10 @@
 /// revisits a place (a circle, a lemniscate's crossing, a path driven backwards), is off where the
 /// robot has never been, and stays valid when the reference's timing changes. It is a kernel
 /// regression on a grid (Nadaraya–Watson with a trilinear kernel, θ periodic): each sample is
-/// splatted on the 8 corners of its cell with weights w_i (Σ w_i = 1) times the frame interval,
-/// so a cell's weight W is seconds of observation; W is capped at `memory_seconds` (forgetting:
-/// beyond it the cell is an exponential average with that horizon).
+/// splatted on the 8 corners of its cell with weights w_i (Σ w_i = 1) times the distance travelled
+/// since the last frame in cells (|Δp| / cell_size), so a corner's weight W counts passes over it
+/// (≈ 0.25–0.5 per pass, whatever the speed; a robot standing still teaches nothing); W is capped at
+/// `memory_passes` (forgetting: beyond it the corner is an exponential average over that many).
 ///
 /// Use (iterative learning control with a phase lead): the observer's estimate ŝ(t) follows the
 /// true skid with a lag; the memory M(p) holds what it estimated at place p on earlier laps.
@@ -20,15 +21,15 @@
 ///     s_ff = ŝ(t) + c · sat(M(q̂(t + h + lead)) − M(q(t))),
 /// q̂ the pose predicted along the reference. On a uniform floor the difference is zero: the
 /// memory cannot change what the observer alone does. c ∈ [0, max_share] is the confidence of
-/// the two look-ups (seconds of observation over `confident_seconds`, faded by the spread of the
+/// the two look-ups (weight over `confident_passes`, faded by the spread of the
 /// samples over `disagreement`), 0 off the grid; sat limits the correction to max_correction.
 ///
 /// Map file (`map_file`, text, one record per line, '#' starts a comment line):
 ///   vfo-skid-memory 1
 ///   grid <centre_x [m]> <centre_y [m]> <cell_size [m]> <cells per side> <heading_bins>
-///   <ix> <iy> <ih> <W [s]> <S_vx> <S_vy> <S_ω> <Q_vx> <Q_vy> <Q_ω>
+///   <ix> <iy> <ih> <W [passes]> <S_vx> <S_vy> <S_ω> <Q_vx> <Q_vy> <Q_ω> <K_vx> <K_vy> <K_ω>
 /// one line per cell with W > 0: S = Σ w·s (s = [v_sx^l, v_sy^l] [m/s] in the robot frame, ω_s
-/// [rad/s]), Q = Σ w·s²; corner (ix, iy) lies at centre + (i − (cells − 1)/2)·cell_size, heading bin
+/// [rad/s]: the estimator's error), Q = Σ w·s², K = Σ w·k (k: the skid itself, same units); corner (ix, iy) lies at centre + (i − (cells − 1)/2)·cell_size, heading bin
 /// ih at θ = ih·2π/heading_bins. Doubles are written with 17 significant digits (exact round trip).
 
 #include <string>
@@ -43,11 +44,13 @@ struct LearningParams {
   double cell_size = 0.05;  ///< grid spacing over the floor [m]
   double extent = 6.0;      ///< side of the square mapped region, centred on the reference's [m]
   int heading_bins = 8;     ///< heading bins over 2π (the skid depends on the direction of travel)
-  /// How far ahead of the observer the memory is read [s]: the observer's lag (its bandwidth
-  /// ≈ 2–4 rad/s) plus the skid's own response to the ground.
-  double lead = 0.3;
-  double memory_seconds = 2.0;     ///< cap on a cell's observation weight: the forgetting horizon [s]
-  double confident_seconds = 0.3;  ///< observation weight of full confidence [s]
+  /// How much further along the reference than the law's instant the memory is read [s].
+  double lead = 0.0;
+  /// Window over which the skid the robot really had is measured after the fact (the displacement
+  /// over it minus the commanded one, attributed to its centre) [s].
+  double smoothing_window = 0.1;
+  double memory_passes = 2.0;     ///< cap on a corner's weight W: the forgetting horizon [passes]
+  double confident_passes = 0.5;  ///< weight W of full confidence [passes]
   /// Spread of the samples at a place (RMS of the lateral skid) at which the confidence halves [m/s].
   double disagreement = 0.1;
   double max_share = 1.0;          ///< largest confidence c ∈ [0, 1] given to the memory [-]
@@ -63,6 +66,7 @@ void validate(const LearningParams& params);
 /// The memory's answer at one pose.
 struct SkidMemorySample {
   Eigen::Vector3d value = Eigen::Vector3d::Zero();  ///< [v_sx^l, v_sy^l, ω_s] [m/s, m/s, rad/s]
+  Eigen::Vector3d skid = Eigen::Vector3d::Zero();   ///< the second channel (the skid itself), same units
   double confidence = 0.0;                          ///< in [0, max_share]
 };
 
@@ -72,9 +76,12 @@ class SkidMemory {
   /// @throws std::invalid_argument on a bad parameter or an unreadable / malformed map file.
   SkidMemory(const LearningParams& params, double centre_x, double centre_y);
 
-  /// Adds the skid `local` ([v_sx^l, v_sy^l, ω_s]) observed at pose [θ, x, y] for `dt` seconds.
+  /// Adds the value `local` ([v_sx^l, v_sy^l, ω_s]: the estimator's error) and the second channel
+  /// `skid` (the skid itself, whose change along the path the loop feeds as v̇_s) observed at pose
+  /// [θ, x, y] after travelling `distance` [m] since the last sample.
   /// Off the grid or with a non-finite input: ignored. Never allocates or throws.
-  void update(const Eigen::Vector3d& pose, const Eigen::Vector3d& local, double dt) noexcept;
+  void update(const Eigen::Vector3d& pose, const Eigen::Vector3d& local, const Eigen::Vector3d& skid,
+              double distance) noexcept;
   /// The memory at pose [θ, x, y]; confidence 0 off the grid or where nothing was learned.
   SkidMemorySample query(const Eigen::Vector3d& pose) const noexcept;
   /// Forgets everything.
@@ -91,7 +98,7 @@ class SkidMemory {
   double cell_size() const { return cell_; }
   int cells() const { return n_; }
   int heading_bins() const { return nh_; }
-  /// Observation weight of corner (ix, iy, ih) [s] (for plots and tests).
+  /// Weight W of corner (ix, iy, ih) [passes] (for plots and tests).
   double weight(int ix, int iy, int ih) const { return cell(ix, iy, ih).w; }
   /// Mean skid stored at corner (ix, iy, ih) (zero where W = 0).
   Eigen::Vector3d mean(int ix, int iy, int ih) const;
@@ -102,6 +109,7 @@ class SkidMemory {
     double w = 0.0;
     double s[3] = {0.0, 0.0, 0.0};
     double q[3] = {0.0, 0.0, 0.0};
+    double k[3] = {0.0, 0.0, 0.0};
   };
   struct Corners {
     int index[8];

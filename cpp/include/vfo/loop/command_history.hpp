@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -29,6 +30,10 @@ class CommandHistory {
     }
     entries_[index(size_)] = {start, u};
     ++size_;
+  }
+  /// Start of the oldest command held (+∞ when empty): before it, at() no longer knows the command.
+  double oldest_start() const noexcept {
+    return size_ == 0 ? std::numeric_limits<double>::infinity() : entries_[index(0)].start;
   }
   /// The command applied at time t (zero before the first one).
   Eigen::Vector2d at(double t) const noexcept {

@@ -143,10 +143,23 @@ class TrackingLoop {
   WheelMapping wheels_;
   SkidMemory memory_;
   bool learning_;
-  /// Learns the estimate at the frame's pose and adds the memory's anticipation to `slip` (the
-  /// estimate fed to the law at `pose_used`, `horizon` ahead of the frame).
-  void apply_memory(const Eigen::Vector3d& pose, bool measured, const Eigen::Vector3d& pose_used,
-                    double horizon, SkidSlip& slip) noexcept;
+  /// Teaches the memory the estimator's error at the frame half a smoothing window back (see
+  /// skid_memory.hpp) and adds the memory's correction at the coming pose to `slip` (the estimate
+  /// fed to the law at `pose_used`, `horizon` ahead of the frame).
+  void apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used, double horizon,
+                    SkidSlip& slip) noexcept;
+  /// The measured frames of the last smoothing window: pose, the estimate fed back (robot frame
+  /// [v_sx^l, v_sy^l, ω_s]) and the distance travelled since the previous one.
+  struct LearnedFrame {
+    double t = 0.0;                                         // [s]
+    Eigen::Vector3d pose = Eigen::Vector3d::Zero();         // [rad, m, m]
+    Eigen::Vector3d estimate = Eigen::Vector3d::Zero();     // [m/s, m/s, rad/s]
+    double distance = 0.0;                                  // [m]
+  };
+  static constexpr std::size_t kLearnedFrames = 64;
+  std::array<LearnedFrame, kLearnedFrames> learned_{};
+  std::size_t learned_head_ = 0;  // index of the oldest
+  std::size_t learned_size_ = 0;
   /// The pose at exposure time t carried forward by `horizon` over the commands applied meanwhile
   /// (from t on) and the last one after them, with the skid-slip `estimate` added (its
   /// robot-fixed part turning with the robot); `slip` becomes the estimate at the predicted heading.
