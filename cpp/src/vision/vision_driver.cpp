@@ -115,7 +115,8 @@ int VisionDriver::run(const volatile std::sig_atomic_t& stop_flag) {
   while (stop_flag == 0) {
     if (synthetic_) {
       if (lcm_handle_timeout(lcm_, 5) < 0) {
-        rc = 1;
+        // A signal interrupting the wait is the stop request, not a receive error.
+        if (stop_flag == 0) rc = 1;
         break;
       }
     } else {
