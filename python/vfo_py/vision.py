@@ -139,7 +139,7 @@ def _calibrate(args: argparse.Namespace) -> int:
 def add_parsers(sub: Any) -> None:
     """Adds ``vfo vision render|detect`` and ``vfo calibrate intrinsics|floor`` to ``sub``."""
     vis = sub.add_parser("vision", help="the overhead camera: render a synthetic frame, detect the robot in images")
-    vsub = vis.add_subparsers(dest="action", required=True)
+    vsub = vis.add_subparsers(dest="action", required=True, help="render | detect")
     det = vsub.add_parser("detect", help="the robot's pose in image files -> CSV (file, valid, theta, x, y, quality)")
     det.add_argument("images", nargs="+", help="image files (8-bit gray or colour)")
     det.add_argument("--config", default=None, help="TOML file ([vision]; default: the built-in camera and led3)")
@@ -156,7 +156,7 @@ def add_parsers(sub: Any) -> None:
     ren.set_defaults(func=_vision)
 
     cal = sub.add_parser("calibrate", help="camera calibration: intrinsics from checkerboards, the floor pose")
-    csub = cal.add_subparsers(dest="what", required=True)
+    csub = cal.add_subparsers(dest="what", required=True, help="intrinsics | floor")
     intr = csub.add_parser("intrinsics", help="checkerboard images -> ROS camera_info YAML and the RMS error")
     intr.add_argument("images", nargs="+", help="checkerboard images")
     intr.add_argument("--columns", type=int, default=9, help="inner corners along a row")
