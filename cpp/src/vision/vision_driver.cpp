@@ -74,7 +74,11 @@ void VisionDriver::render_truth(const vfo_lcm::vision_pose_t& truth) {
     return;
   }
   const double t_in = monotonic_seconds();
-  publish({rendered_.pixels.data(), rendered_.width, rendered_.height, rendered_.width}, truth.utime, truth.sequence,
+  // The truth is stamped with the middle of the exposure; a camera would stamp the frame
+  // exposure_latency later (VisionCore takes it off again).
+  const std::int64_t capture_utime =
+      truth.utime + std::llround(core_.detector().params().exposure_latency * 1e6);
+  publish({rendered_.pixels.data(), rendered_.width, rendered_.height, rendered_.width}, capture_utime, truth.sequence,
           t_in);
 }
 
