@@ -4,7 +4,7 @@
 // (VisionSensor). Prints both runs' ON/OFF ratio (RMS ‖e*‖ OFF / ON over t ≥ 0) for both estimator
 // kinds; the LCM path (vfo-robot-sim --camera synthetic → vfo-vision → vfo-station) moves the
 // same frames. The target: rendered within 10 % of the noise model.
-//   vfo_vision_table1 [duration=80] [ground=A]
+//   vfo_vision_table1 [duration=80] [ground=A] [marker=led3]
 
 #include <cmath>
 #include <cstdio>
@@ -91,10 +91,13 @@ class Recorder final : public FrameHook {
 int main(int argc, char** argv) {
   const double duration = argc > 1 ? std::atof(argv[1]) : 80.0;
   const std::string ground = argc > 2 ? argv[2] : "A";
+  const std::string marker = argc > 3 ? argv[3] : "led3";
   int rc = 0;
   for (const char* kind : {"paper", "observer"}) {
     ExperimentConfig c = std::string(kind) == "paper" ? paper_experiment_config() : default_experiment_config();
     c.experiment.ground = ground_preset(ground);
+    c.vision.marker = marker;
+    c.vision.apriltag.size = 0.16;
     c.experiment.schedule.duration = duration;
     if (duration < 80.0) c.experiment.schedule.compensation_on = {{duration / 4, duration / 2}, {3 * duration / 4, duration}};
     const auto traj = make_trajectory(c.trajectory);
@@ -105,10 +108,10 @@ int main(int argc, char** argv) {
     ClosedLoopSim b(traj, c.experiment, c.seed);
     b.run(&cam);
     const double rel = cam.ratio() / noise.ratio() - 1.0;
-    std::printf("{\"estimator\": \"%s\", \"ground\": \"%s\", \"duration\": %g, \"noise_model_on_off\": %.4f, "
+    std::printf("{\"marker\": \"%s\", \"estimator\": \"%s\", \"ground\": \"%s\", \"duration\": %g, \"noise_model_on_off\": %.4f, "
                 "\"rendered_on_off\": %.4f, \"relative_difference\": %.4f, \"rendered_rms_on\": %.5f, "
                 "\"rendered_rms_off\": %.5f, \"rendered_invalid_frames\": %ld, \"rendered_worst_pose_error_m\": %.5f}\n",
-                kind, ground.c_str(), duration, noise.ratio(), cam.ratio(), rel, cam.rms_on(), cam.rms_off(),
+                marker.c_str(), kind, ground.c_str(), duration, noise.ratio(), cam.ratio(), rel, cam.rms_on(), cam.rms_off(),
                 cam.invalid_, cam.worst_);
     std::fflush(stdout);
     rc |= std::abs(rel) <= 0.10 ? 0 : 1;
