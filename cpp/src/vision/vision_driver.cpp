@@ -74,7 +74,11 @@ void VisionDriver::render_truth(const vfo_lcm::vision_pose_t& truth) {
     return;
   }
   const double t_in = monotonic_seconds();
-  publish({rendered_.pixels.data(), rendered_.width, rendered_.height, rendered_.width}, truth.utime, truth.sequence,
+  // The truth is stamped with the middle of the exposure; a camera would stamp the frame
+  // exposure_latency later (VisionCore takes it off again).
+  const std::int64_t capture_utime =
+      truth.utime + std::llround(core_.detector().params().exposure_latency * 1e6);
+  publish({rendered_.pixels.data(), rendered_.width, rendered_.height, rendered_.width}, capture_utime, truth.sequence,
           t_in);
 }
 
@@ -115,7 +119,8 @@ int VisionDriver::run(const volatile std::sig_atomic_t& stop_flag) {
   while (stop_flag == 0) {
     if (synthetic_) {
       if (lcm_handle_timeout(lcm_, 5) < 0) {
-        rc = 1;
+        // A signal interrupting the wait is the stop request, not a receive error.
+        if (stop_flag == 0) rc = 1;
         break;
       }
     } else {
