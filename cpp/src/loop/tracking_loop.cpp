@@ -237,9 +237,17 @@ void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Ve
   const Eigen::Vector3d front = at + (trajectory_->sample(status_.tau + horizon + p.lead + 0.5 * d).pose() - now.pose());
   const SkidMemorySample m0 = memory_.query(back);
   const SkidMemorySample m1 = memory_.query(front);
-  const double c = std::min({m.confidence, m0.confidence, m1.confidence});
+  // The estimator's sliding guard on the sum: past max_skid_angle the contacts slide and a
+  // compensation would only demand grip the ground does not have, so the correction fades out
+  // between one and two times that angle.
+  const double limit = std::tan(params_.observer.max_skid_angle) * std::abs(now.u2);
+  const Eigen::Vector2d corrected = slip.v_s + rotated(pose_used[0], status_.memory_correction.head<2>());
+  const double norm = corrected.norm();
+  const double guard = norm <= limit ? 1.0 : limit > 0.0 ? std::max(0.0, 2.0 - norm / limit) : 0.0;
+  status_.memory_correction *= guard;
   slip.v_s += rotated(pose_used[0], status_.memory_correction.head<2>());
   slip.omega_s += status_.memory_correction[2];
+  const double c = guard * std::min({m.confidence, m0.confidence, m1.confidence});
   // v̇_s* = θ' J v_s* + R(θ) d/dt v_s^l, the last from the learned skid along the path; blended
   // with the estimator's own by the confidence.
   const double heading_rate = now.u1 + slip.omega_s;

@@ -63,6 +63,7 @@ ExperimentConfig config_on(const std::string& ground, bool learning) {
   if (const char* e = std::getenv("L_CELL")) L.cell_size = std::atof(e);
   if (const char* e = std::getenv("L_DIS")) L.disagreement = std::atof(e);
   if (const char* e = std::getenv("L_BINS")) L.heading_bins = std::atoi(e);
+  if (const char* e = std::getenv("L_SHARE")) L.max_share = std::atof(e);
   if (const char* e = std::getenv("L_WIN")) L.smoothing_window = std::atof(e);
   return c;
 }
@@ -131,5 +132,26 @@ TEST(SkidLearning, MeasureKinematic) {
               kinematic_per_lap(true, 30.0, true) * 1e3);
 }
 
+}  // namespace
+}  // namespace vfo
+namespace vfo {
+namespace {
+TEST(SkidLearning, MeasureCTime) {
+  ExperimentConfig c = config_on("C", true);
+  ClosedLoopSim sim(make_trajectory(c.trajectory), c.experiment, 1);
+  struct Hook final : FrameHook {
+    double sq = 0, corr = 0, slide = 0; int n = 0;
+    void after_loop(const ClosedLoopStep& s) override {
+      sq += std::pow(std::hypot(s.reference.x - s.q[1], s.reference.y - s.q[2]), 2);
+      corr = std::max(corr, std::abs(s.status->memory_correction[1]));
+      slide = std::max(slide, std::abs(s.truth.v_s_local[1]));
+      if (++n == 320) {
+        std::printf("t %.1f rms %.2f mm max|corr| %.3f max|vsy| %.3f comp %d\n", s.t, std::sqrt(sq / n) * 1e3, corr, slide, (int)s.compensation);
+        sq = corr = slide = 0; n = 0;
+      }
+    }
+  } hook;
+  sim.run(&hook);
+}
 }  // namespace
 }  // namespace vfo

@@ -48,12 +48,14 @@ struct LearningParams {
   double lead = 0.0;
   /// Window over which the skid the robot really had is measured after the fact (the displacement
   /// over it minus the commanded one, attributed to its centre) [s].
-  double smoothing_window = 0.1;
+  double smoothing_window = 0.05;
   double memory_passes = 2.0;     ///< cap on a corner's weight W: the forgetting horizon [passes]
   double confident_passes = 0.5;  ///< weight W of full confidence [passes]
   /// Spread of the samples at a place (RMS of the lateral skid) at which the confidence halves [m/s].
-  double disagreement = 0.1;
-  double max_share = 1.0;          ///< largest confidence c ∈ [0, 1] given to the memory [-]
+  double disagreement = 0.03;
+  /// Largest confidence c ∈ [0, 1] given to the memory [-]: a learning gain below 1 keeps the
+  /// lap-to-lap loop through the skid's response to the compensation (wheel lag, grip) stable.
+  double max_share = 0.5;
   double max_correction = 0.5;     ///< largest |ΔM| per axis of the velocity skid [m/s]
   double max_yaw_correction = 1.0; ///< largest |ΔM| of the yaw skid [rad/s]
   /// Map read at construction (empty: start empty); its grid replaces the one above.
