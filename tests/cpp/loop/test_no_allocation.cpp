@@ -97,11 +97,12 @@ TEST(NoAllocation, CounterSeesAnAllocationInItsWindow) {
 // 10,000 steps of the paper's circle with a skidding robot, including non-finite poses, missing
 // frames and rejected timestamps (non-finite, repeated, going back), with the compensator toggled,
 // for every tracker kind (a baseline's steps too: the LTV's DARE, the DFL's integrator).
-void expect_no_allocation(const std::string& kind) {
-  SCOPED_TRACE(kind);
+void expect_no_allocation(const std::string& kind, bool learning = false) {
+  SCOPED_TRACE(kind + (learning ? " with the skid memory" : ""));
   auto circle = std::make_shared<CircleTrajectory>();
   TrackingLoopParams params;
   params.controller_kind = kind;
+  params.learning.enabled = learning;
   TrackingLoop loop(circle, params);
   const double T = 1.0 / 64.0;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -139,6 +140,8 @@ void expect_no_allocation(const std::string& kind) {
 TEST(NoAllocation, TrackingLoopStepNeverAllocates) {
   for (const char* kind : kTrackerKinds) expect_no_allocation(kind);
 }
+
+TEST(NoAllocation, TrackingLoopStepWithTheSkidMemoryNeverAllocates) { expect_no_allocation("vfo", true); }
 
 }  // namespace
 }  // namespace vfo

@@ -56,15 +56,6 @@ ExperimentConfig config_on(const std::string& ground, bool learning) {
   ExperimentConfig c = default_experiment_config();
   c.experiment.ground = ground_preset(ground);
   c.experiment.loop.learning.enabled = learning;
-  auto& L = c.experiment.loop.learning;
-  if (const char* e = std::getenv("L_LEAD")) L.lead = std::atof(e);
-  if (const char* e = std::getenv("L_MEM")) L.memory_passes = std::atof(e);
-  if (const char* e = std::getenv("L_CONF")) L.confident_passes = std::atof(e);
-  if (const char* e = std::getenv("L_CELL")) L.cell_size = std::atof(e);
-  if (const char* e = std::getenv("L_DIS")) L.disagreement = std::atof(e);
-  if (const char* e = std::getenv("L_BINS")) L.heading_bins = std::atoi(e);
-  if (const char* e = std::getenv("L_SHARE")) L.max_share = std::atof(e);
-  if (const char* e = std::getenv("L_WIN")) L.smoothing_window = std::atof(e);
   return c;
 }
 
@@ -72,14 +63,35 @@ ExperimentTrace run(const ExperimentConfig& c, std::uint64_t seed = 1) {
   return run_experiment(make_trajectory(c.trajectory), c.experiment, seed);
 }
 
-TEST(SkidLearning, Measure) {
+// Measured (vision seed 1, Table 1 schedule, learning from the start of the warm-up):
+// steady-state RMS ON without / with learning A 2.93 / 2.66 mm, B 3.29 / 3.13 mm,
+// C 10.23 / 9.77 mm; ON/OFF A 0.211 / 0.199, B 0.189 / 0.186, C 0.285 / 0.278.
+TEST(SkidLearning, MemoryDoesNoHarmAndHelpsOnThePaperGrounds) {
   for (const char* g : {"A", "B", "C"}) {
-    for (bool learn : {false, true}) {
-      const Rms r = rms_of(run(config_on(g, learn)));
-      std::printf("%s learn=%d  steady ON %.2f mm  ON %.2f  OFF %.2f  ON/OFF %.3f\n", g, learn, r.on_steady * 1e3,
-                  r.on * 1e3, r.off * 1e3, r.ratio());
-    }
+    SCOPED_TRACE(g);
+    const Rms off = rms_of(run(config_on(g, false)));
+    const Rms on = rms_of(run(config_on(g, true)));
+    EXPECT_LE(on.on_steady, off.on_steady) << "steady-state RMS ON with learning vs without";
+    EXPECT_LE(on.ratio(), off.ratio()) << "ON/OFF with learning vs without";
   }
+  EXPECT_LE(rms_of(run(config_on("A", true))).ratio(), 0.2);
+  EXPECT_LE(rms_of(run(config_on("B", true))).ratio(), 0.2);
+}
+
+TEST(SkidLearning, OffByDefaultLeavesTheTraceBitIdentical) {
+  ExperimentConfig c = default_experiment_config();
+  EXPECT_FALSE(c.experiment.loop.learning.enabled);
+  EXPECT_FALSE(paper_experiment_config().experiment.loop.learning.enabled);
+  c.experiment.ground = ground_preset("C");
+  const ExperimentTrace a = run(c);
+  c.experiment.loop.learning.cell_size = 0.2;  // any learning field: ignored while off
+  const ExperimentTrace b = run(c);
+  EXPECT_TRUE(a.q == b.q);
+}
+
+TEST(SkidLearning, LearningRunIsReplayExact) {
+  const ExperimentConfig c = config_on("C", true);
+  EXPECT_TRUE(run(c).q == run(c).q);
 }
 
 }  // namespace
@@ -95,8 +107,6 @@ double kinematic_per_lap(bool learning, double seconds = 30.0, bool verbose = fa
   const double lap = CircleParams{}.speed / CircleParams{}.radius;  // [rad/s]
   TrackingLoopParams params;
   params.learning.enabled = learning;
-  if (const char* e = std::getenv("L_LEAD")) params.learning.lead = std::atof(e);
-  if (const char* e = std::getenv("L_WIN")) params.learning.smoothing_window = std::atof(e);
   TrackingLoop loop(circle, params);
   KinematicPlant plant({}, [lap](double t, const Eigen::Vector3d& q, const Eigen::Vector2d&) {
     const double lateral = 0.1 * std::sin(lap * t);
@@ -127,31 +137,13 @@ double kinematic_per_lap(bool learning, double seconds = 30.0, bool verbose = fa
   return std::sqrt(sq / n_sq);
 }
 
-TEST(SkidLearning, MeasureKinematic) {
-  std::printf("kinematic per-lap: off %.2f mm, on %.2f mm\n", kinematic_per_lap(false) * 1e3,
-              kinematic_per_lap(true, 30.0, true) * 1e3);
+// Measured: 23.85 mm without, 19.69 mm with learning (max_share 0.5 halves the learned
+// correction; with max_share = 1 it is 1.39 mm).
+TEST(SkidLearning, PerLapSkidOnTheKinematicPlantIsAnticipated) {
+  const double off = kinematic_per_lap(false);
+  const double on = kinematic_per_lap(true);
+  EXPECT_LT(on, 0.9 * off) << "off " << off << " m, on " << on << " m";
 }
 
-}  // namespace
-}  // namespace vfo
-namespace vfo {
-namespace {
-TEST(SkidLearning, MeasureCTime) {
-  ExperimentConfig c = config_on("C", true);
-  ClosedLoopSim sim(make_trajectory(c.trajectory), c.experiment, 1);
-  struct Hook final : FrameHook {
-    double sq = 0, corr = 0, slide = 0; int n = 0;
-    void after_loop(const ClosedLoopStep& s) override {
-      sq += std::pow(std::hypot(s.reference.x - s.q[1], s.reference.y - s.q[2]), 2);
-      corr = std::max(corr, std::abs(s.status->memory_correction[1]));
-      slide = std::max(slide, std::abs(s.truth.v_s_local[1]));
-      if (++n == 320) {
-        std::printf("t %.1f rms %.2f mm max|corr| %.3f max|vsy| %.3f comp %d\n", s.t, std::sqrt(sq / n) * 1e3, corr, slide, (int)s.compensation);
-        sq = corr = slide = 0; n = 0;
-      }
-    }
-  } hook;
-  sim.run(&hook);
-}
 }  // namespace
 }  // namespace vfo
