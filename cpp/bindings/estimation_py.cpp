@@ -70,7 +70,7 @@ void bind_estimation(py::module_& m) {
   py::class_<SkidMemory>(m, "SkidMemory", "Skid-slip per place of the floor (kernel regression on a grid).")
       .def(py::init<const LearningParams&, double, double>(), py::arg("params"), py::arg("centre_x"),
            py::arg("centre_y"))
-      .def("update", &SkidMemory::update, py::arg("pose"), py::arg("local"), py::arg("dt"))
+      .def("update", &SkidMemory::update, py::arg("pose"), py::arg("local"), py::arg("skid"), py::arg("distance"))
       .def("query", [](const SkidMemory& s, const Eigen::Vector3d& pose) {
              const SkidMemorySample q = s.query(pose);
              return py::make_tuple(q.value, q.confidence);
