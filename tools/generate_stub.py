@@ -1,4 +1,5 @@
-"""Writes python/vfo_py/_core.pyi from the built extension (run after changing a binding).
+"""Writes the type stubs of vfo_py._core (python/vfo_py/_core/__init__.pyi and one file per submodule,
+e.g. _vision.pyi) from the built extension (run after changing a binding).
 
 pybind11-stubgen writes the stub; the keyword constructors of the parameter structs, which the
 bindings implement with **kwargs, are then spelled out field by field so editors show them.
@@ -14,7 +15,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-STUB = Path(__file__).resolve().parents[1] / "python" / "vfo_py" / "_core.pyi"
+STUB_DIR = Path(__file__).resolve().parents[1] / "python" / "vfo_py" / "_core"
+STUB = STUB_DIR / "__init__.pyi"
 
 
 def spell_out_constructors(text: str) -> str:
@@ -33,24 +35,34 @@ def spell_out_constructors(text: str) -> str:
     return "".join(out)
 
 
-def render() -> str:
-    """The stub of the vfo_py._core that this interpreter imports."""
+def render() -> dict[str, str]:
+    """The stub files (name → text) of the vfo_py._core that this interpreter imports."""
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([sys.executable, "-m", "pybind11_stubgen", "vfo_py._core", "-o", tmp], check=True,
                        stdout=subprocess.DEVNULL)
-        text = (Path(tmp) / "vfo_py" / "_core.pyi").read_text(encoding="utf-8")
-    return spell_out_constructors(text)
+        out = Path(tmp) / "vfo_py" / "_core"
+        return {f.name: spell_out_constructors(f.read_text(encoding="utf-8")) for f in sorted(out.glob("*.pyi"))}
+
+
+def committed() -> dict[str, str]:
+    """The stub files in the tree."""
+    return {f.name: f.read_text(encoding="utf-8") for f in sorted(STUB_DIR.glob("*.pyi"))}
 
 
 def main(argv: list[str]) -> int:
-    text = render()
+    files = render()
     if "--check" in argv:
-        if STUB.read_text(encoding="utf-8") != text:
-            print(f"{STUB} is out of date: run python tools/generate_stub.py", file=sys.stderr)
+        if committed() != files:
+            print(f"{STUB_DIR} is out of date: run python tools/generate_stub.py", file=sys.stderr)
             return 1
         return 0
-    STUB.write_text(text, encoding="utf-8")
-    print(f"wrote {STUB}")
+    STUB_DIR.mkdir(exist_ok=True)
+    for old in STUB_DIR.glob("*.pyi"):
+        if old.name not in files:
+            old.unlink()
+    for name, text in files.items():
+        (STUB_DIR / name).write_text(text, encoding="utf-8")
+    print(f"wrote {', '.join(files)} in {STUB_DIR}")
     return 0
 
 

@@ -9,7 +9,7 @@ PYBIND11_MODULE(_core, m) {
   vfo::bindings::bind_plant(m);
   vfo::bindings::bind_loop(m);
   vfo::bindings::bind_sim(m);
+  vfo::bindings::bind_vision(m);  // before config: ExperimentConfig.vision names its type
   vfo::bindings::bind_config(m);
   vfo::bindings::bind_lcm(m);
-  vfo::bindings::bind_vision(m);
 }

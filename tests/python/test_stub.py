@@ -1,4 +1,4 @@
-"""The committed type stub python/vfo_py/_core.pyi is the one the built extension gives."""
+"""The committed type stubs python/vfo_py/_core/*.pyi are the ones the built extension gives."""
 
 from __future__ import annotations
 
@@ -17,9 +17,10 @@ def _generator():
 
 def test_committed_core_stub_equals_the_generated_one():
     generator = _generator()
-    generated = generator.render()
-    committed = generator.STUB.read_text(encoding="utf-8")
-    assert generated.splitlines() == committed.splitlines(), "regenerate: python tools/generate_stub.py"
+    generated, committed = generator.render(), generator.committed()
+    assert sorted(generated) == sorted(committed), "regenerate: python tools/generate_stub.py"
+    for name, text in generated.items():
+        assert text.splitlines() == committed[name].splitlines(), f"{name}: regenerate: python tools/generate_stub.py"
 
 
 def test_stub_spells_out_the_generated_keyword_constructors():

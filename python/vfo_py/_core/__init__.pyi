@@ -6,7 +6,8 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AUTH_MAX_AGE_US', 'AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ClosedLoopSim', 'ClosedLoopStep', 'ConfigKey', 'CorrectedReference', 'DflController', 'DflParams', 'ESTIMATOR_KINDS', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KanayamaController', 'KanayamaParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'LtvUnicycleController', 'LtvUnicycleParams', 'Mtv3Params', 'Mtv3Plant', 'PAPER_GROUNDS', 'PI', 'PoseFilter', 'PoseFilterParams', 'RamseteController', 'RamseteParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'SkidSlipObserverParams', 'StationCore', 'StationGuardParams', 'TRACKER_KINDS', 'TRAJECTORY_TYPES', 'TrackerOutput', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'apply_overrides', 'apply_overrides_toml', 'atan2c', 'compensation_at', 'config_keys', 'config_keys_markdown', 'default_experiment_config', 'ground_preset', 'ground_preset_names', 'load_experiment_config_file', 'make_trajectory', 'paper_experiment_config', 'parse_experiment_config', 'parse_toml', 'run_experiment', 'skid_corrected_reference', 'to_toml', 'trace_signals', 'validate_config', 'wrap_angle']
+from . import _vision
+__all__: list[str] = ['AUTH_MAX_AGE_US', 'AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ClosedLoopSim', 'ClosedLoopStep', 'ConfigKey', 'CorrectedReference', 'DflController', 'DflParams', 'ESTIMATOR_KINDS', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KanayamaController', 'KanayamaParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LearningParams', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'LtvUnicycleController', 'LtvUnicycleParams', 'Mtv3Params', 'Mtv3Plant', 'PAPER_GROUNDS', 'PI', 'PoseFilter', 'PoseFilterParams', 'RamseteController', 'RamseteParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidMemory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'SkidSlipObserverParams', 'StationCore', 'StationGuardParams', 'TRACKER_KINDS', 'TRAJECTORY_TYPES', 'TrackerOutput', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'apply_overrides', 'apply_overrides_toml', 'atan2c', 'compensation_at', 'config_keys', 'config_keys_markdown', 'default_experiment_config', 'ground_preset', 'ground_preset_names', 'load_experiment_config_file', 'make_trajectory', 'paper_experiment_config', 'parse_experiment_config', 'parse_toml', 'run_experiment', 'skid_corrected_reference', 'to_toml', 'trace_signals', 'validate_config', 'wrap_angle']
 class AngleUnwrapper:
     """
     Makes a stream of wrapped angles continuous.
@@ -1307,6 +1308,160 @@ class SkidSlipObserverParams:
     @yaw_skid_rate.setter
     def yaw_skid_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class LearningParams:
+    """
+    Spatial skid memory ([learning], off by default).
+    """
+    _fields: typing.ClassVar[tuple] = ('enabled', 'cell_size', 'extent', 'heading_bins', 'lead', 'smoothing_window', 'memory_passes', 'confident_passes', 'disagreement', 'max_share', 'max_correction', 'max_yaw_correction', 'map_file')
+    def __copy__(self) -> LearningParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> LearningParams:
+        ...
+    def __init__(self, *, enabled: bool = ..., cell_size: float = ..., extent: float = ..., heading_bins: int = ..., lead: float = ..., smoothing_window: float = ..., memory_passes: float = ..., confident_passes: float = ..., disagreement: float = ..., max_share: float = ..., max_correction: float = ..., max_yaw_correction: float = ..., map_file: str = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def cell_size(self) -> float:
+        """
+        grid spacing of the skid memory over the floor [m]; plausible range [0.001, 10.0] (a millimetre … 10 m (the memory's own check))
+        """
+    @cell_size.setter
+    def cell_size(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def confident_passes(self) -> float:
+        """
+        weight of a place at full confidence [passes]; plausible range [0.001, 1e+06] (> 0 and ≤ memory_passes (the memory's own check))
+        """
+    @confident_passes.setter
+    def confident_passes(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def disagreement(self) -> float:
+        """
+        RMS spread of the samples at a place at which its confidence halves [m/s]; plausible range [1e-04, 100.0] (> 0 (the memory's own check))
+        """
+    @disagreement.setter
+    def disagreement(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def enabled(self) -> bool:
+        """
+        learn the skid-slip per place of the floor and feed it ahead of time (off: the estimator alone)
+        """
+    @enabled.setter
+    def enabled(self, arg1: bool) -> None:
+        ...
+    @property
+    def extent(self) -> float:
+        """
+        side of the square mapped region, centred on the reference's [m]; plausible range [0.001, 1000.0] (≥ one cell; a lab floor up to 1 km (at most 4095 cells per side))
+        """
+    @extent.setter
+    def extent(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def heading_bins(self) -> int:
+        """
+        heading bins over 2π: the skid depends on the direction of travel; plausible range [1.0, 64.0] (1 … 64 (the memory's own check))
+        """
+    @heading_bins.setter
+    def heading_bins(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lead(self) -> float:
+        """
+        how much further along the reference than the law's instant the memory is read [s]; plausible range [0.0, 10.0] (≥ 0; beyond 10 s the robot is somewhere else)
+        """
+    @lead.setter
+    def lead(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def map_file(self) -> str:
+        """
+        skid map read at start (format in skid_memory.hpp; empty: start empty)
+        """
+    @map_file.setter
+    def map_file(self, arg1: str) -> None:
+        ...
+    @property
+    def max_correction(self) -> float:
+        """
+        largest correction of the velocity skid per axis [m/s]; plausible range [0.0, 100.0] (≥ 0; 100 m/s is no bound)
+        """
+    @max_correction.setter
+    def max_correction(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_share(self) -> float:
+        """
+        largest confidence given to the memory's correction; plausible range [0.0, 1.0] (a share in [0, 1])
+        """
+    @max_share.setter
+    def max_share(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_yaw_correction(self) -> float:
+        """
+        largest correction of the yaw skid [rad/s]; plausible range [0.0, 100.0] (≥ 0; 100 rad/s is no bound)
+        """
+    @max_yaw_correction.setter
+    def max_yaw_correction(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def memory_passes(self) -> float:
+        """
+        weight a place keeps at most (passes over it): beyond it older laps are forgotten [passes]; plausible range [0.001, 1e+06] (> 0 (the memory's own check))
+        """
+    @memory_passes.setter
+    def memory_passes(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def smoothing_window(self) -> float:
+        """
+        window over which the skid really had is measured after the fact (displacement minus commanded) [s]; plausible range [0.001, 1.0] (a frame … a second (the memory's own check))
+        """
+    @smoothing_window.setter
+    def smoothing_window(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SkidMemory:
+    """
+    Skid-slip per place of the floor (kernel regression on a grid).
+    """
+    def __init__(self, params: LearningParams, centre_x: typing.SupportsFloat | typing.SupportsIndex, centre_y: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def clear(self) -> None:
+        ...
+    def load(self, path: str) -> None:
+        ...
+    def mean(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex, ih: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    def query(self, pose: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], float]:
+        """
+        (value [v_sx^l, v_sy^l, omega_s], confidence) at pose [theta, x, y]
+        """
+    def save(self, path: str) -> None:
+        ...
+    def update(self, pose: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], local: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], skid: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], distance: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def weight(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex, ih: typing.SupportsInt | typing.SupportsIndex) -> float:
+        ...
+    @property
+    def cell_size(self) -> float:
+        ...
+    @property
+    def cells(self) -> int:
+        ...
+    @property
+    def centre_x(self) -> float:
+        ...
+    @property
+    def centre_y(self) -> float:
+        ...
+    @property
+    def heading_bins(self) -> int:
+        ...
 class SkidSlipEstimate:
     """
     Estimate (29)-(33) and its local frame.
@@ -1886,12 +2041,12 @@ class TrackingLoopParams:
     """
     Parameters of every loop component.
     """
-    _fields: typing.ClassVar[tuple] = ('controller_kind', 'vfo', 'ramsete', 'ltv', 'kanayama', 'dfl', 'filter', 'estimator_kind', 'paper', 'observer', 'wheels', 'use_filtered_pose', 'compensation', 'vision_latency', 'predict_half_step')
+    _fields: typing.ClassVar[tuple] = ('controller_kind', 'vfo', 'ramsete', 'ltv', 'kanayama', 'dfl', 'filter', 'estimator_kind', 'paper', 'observer', 'learning', 'wheels', 'use_filtered_pose', 'compensation', 'vision_latency', 'predict_half_step')
     def __copy__(self) -> TrackingLoopParams:
         ...
     def __deepcopy__(self, memo: dict) -> TrackingLoopParams:
         ...
-    def __init__(self, *, controller_kind: str = ..., vfo: VfoParams = ..., ramsete: RamseteParams = ..., ltv: LtvUnicycleParams = ..., kanayama: KanayamaParams = ..., dfl: DflParams = ..., filter: PoseFilterParams = ..., estimator_kind: str = ..., paper: SkidSlipEstimatorParams = ..., observer: SkidSlipObserverParams = ..., wheels: WheelParams = ..., use_filtered_pose: bool = ..., compensation: bool = ..., vision_latency: float = ..., predict_half_step: bool = ...) -> None:
+    def __init__(self, *, controller_kind: str = ..., vfo: VfoParams = ..., ramsete: RamseteParams = ..., ltv: LtvUnicycleParams = ..., kanayama: KanayamaParams = ..., dfl: DflParams = ..., filter: PoseFilterParams = ..., estimator_kind: str = ..., paper: SkidSlipEstimatorParams = ..., observer: SkidSlipObserverParams = ..., learning: LearningParams = ..., wheels: WheelParams = ..., use_filtered_pose: bool = ..., compensation: bool = ..., vision_latency: float = ..., predict_half_step: bool = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1942,6 +2097,14 @@ class TrackingLoopParams:
         """
     @kanayama.setter
     def kanayama(self, arg1: KanayamaParams) -> None:
+        ...
+    @property
+    def learning(self) -> LearningParams:
+        """
+        the spatial skid memory (off by default)
+        """
+    @learning.setter
+    def learning(self, arg1: LearningParams) -> None:
         ...
     @property
     def ltv(self) -> LtvUnicycleParams:
@@ -2056,7 +2219,7 @@ class TrackingStatus:
     """
     Every signal of one loop step.
     """
-    _fields: typing.ClassVar[tuple] = ('t', 'tau', 'frame', 'compensation', 'reference', 'pose_used', 'pose_estimate', 'velocity_estimate', 'acceleration_estimate', 'skid_slip', 'control', 'command', 'counters')
+    _fields: typing.ClassVar[tuple] = ('t', 'tau', 'frame', 'compensation', 'reference', 'pose_used', 'pose_estimate', 'velocity_estimate', 'acceleration_estimate', 'skid_slip', 'memory_correction', 'memory_confidence', 'control', 'command', 'counters')
     command: WheelCommand
     compensation: bool
     control: VfoOutput
@@ -2068,7 +2231,7 @@ class TrackingStatus:
         ...
     def __deepcopy__(self, memo: dict) -> TrackingStatus:
         ...
-    def __init__(self, *, t: float = ..., tau: float = ..., frame: typing.Any = ..., compensation: typing.Any = ..., reference: typing.Any = ..., pose_used: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., pose_estimate: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., velocity_estimate: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., acceleration_estimate: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., skid_slip: typing.Any = ..., control: typing.Any = ..., command: typing.Any = ..., counters: typing.Any = ...) -> None:
+    def __init__(self, *, t: float = ..., tau: float = ..., frame: typing.Any = ..., compensation: typing.Any = ..., reference: typing.Any = ..., pose_used: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., pose_estimate: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., velocity_estimate: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., acceleration_estimate: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., skid_slip: typing.Any = ..., memory_correction: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., memory_confidence: float = ..., control: typing.Any = ..., command: typing.Any = ..., counters: typing.Any = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2077,6 +2240,18 @@ class TrackingStatus:
         ...
     @acceleration_estimate.setter
     def acceleration_estimate(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def memory_confidence(self) -> float:
+        ...
+    @memory_confidence.setter
+    def memory_confidence(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def memory_correction(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @memory_correction.setter
+    def memory_correction(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
     @property
     def pose_estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -2544,12 +2719,12 @@ class ExperimentConfig:
     """
     A whole TOML configuration.
     """
-    _fields: typing.ClassVar[tuple] = ('experiment', 'trajectory', 'lcm', 'station', 'seed')
+    _fields: typing.ClassVar[tuple] = ('experiment', 'trajectory', 'lcm', 'station', 'vision', 'seed')
     def __copy__(self) -> ExperimentConfig:
         ...
     def __deepcopy__(self, memo: dict) -> ExperimentConfig:
         ...
-    def __init__(self, *, experiment: ExperimentParams = ..., trajectory: TrajectoryConfig = ..., lcm: LcmConfig = ..., station: StationGuardParams = ..., seed: int = ...) -> None:
+    def __init__(self, *, experiment: ExperimentParams = ..., trajectory: TrajectoryConfig = ..., lcm: LcmConfig = ..., station: StationGuardParams = ..., vision: _vision.VisionParams = ..., seed: int = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2592,6 +2767,14 @@ class ExperimentConfig:
         """
     @trajectory.setter
     def trajectory(self, arg1: TrajectoryConfig) -> None:
+        ...
+    @property
+    def vision(self) -> _vision.VisionParams:
+        """
+        vfo-vision: camera and marker
+        """
+    @vision.setter
+    def vision(self, arg1: _vision.VisionParams) -> None:
         ...
 class ConfigKey:
     """
