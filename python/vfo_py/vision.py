@@ -108,15 +108,26 @@ def calibrate_floor(*, intrinsics: str | Path, points: Sequence[Sequence[float]]
 # ------------------------------------------------------------------------------------------ CLI
 
 
+#: The image formats `vfo vision render` writes (OpenCV's imwrite).
+IMAGE_SUFFIXES = (".png", ".pgm", ".bmp", ".tif", ".tiff")
+
+
 def _vision(args: argparse.Namespace) -> int:
     if args.action == "detect":
         rows = detect_files(images=args.images, config=args.config)
         write_csv(rows, args.out)
         print(f"{sum(r['valid'] for r in rows)}/{len(rows)} frames valid -> {args.out}")
         return 0
+    out = Path(args.out)
+    if not out.suffix:  # a folder: the frame goes in it, named by its index
+        out.mkdir(parents=True, exist_ok=True)
+        out = out / f"frame_{args.index:06d}.png"
+    elif out.suffix.lower() not in IMAGE_SUFFIXES:
+        raise ValueError(f"--out {args.out}: an image file ({', '.join(IMAGE_SUFFIXES)}) or a folder")
     image, flags = render(theta=args.theta, x=args.x, y=args.y, omega=args.omega, v=args.v, index=args.index,
                           config=args.config, seed=args.seed)
-    _v.write_gray_image(str(args.out), image)
+    _v.write_gray_image(str(out), image)
+    args.out = out
     print(f"{args.out}: {' '.join(k for k, on in flags.items() if on) or 'clean'}")
     return 0
 
@@ -152,7 +163,7 @@ def add_parsers(sub: Any) -> None:
         ren.add_argument(f"--{name}", type=float, default=default, help=what)
     ren.add_argument("--index", type=int, default=0, help="frame number (the noise realisation)")
     ren.add_argument("--seed", type=int, default=1, help="seed of the synthetic camera")
-    ren.add_argument("--out", default="frame.png", help="image file")
+    ren.add_argument("--out", default="frame.png", help="image file (.png, .pgm, .bmp, .tif) or a folder")
     ren.set_defaults(func=_vision)
 
     cal = sub.add_parser("calibrate", help="camera calibration: intrinsics from checkerboards, the floor pose")

@@ -102,3 +102,13 @@ def test_cli_calibrate_intrinsics_and_floor(tmp_path, capsys):
     tvec = config.loads("[vision]\n" + text.split("\n", 1)[1]).vision.tvec
     assert max(abs(a - b) for a, b in zip(tvec, [0.0, 0.0, 2.5])) < 1e-6
     assert cli.main(["calibrate", "floor", "--intrinsics", str(yaml), "--point", "0", "0", "1", "1"]) == 2
+
+
+def test_cli_render_into_a_folder_names_the_frame_and_refuses_a_non_image_suffix(tmp_path, capsys):
+    folder = tmp_path / "frames"
+    assert cli.main(["vision", "render", "--index", "7", "--out", str(folder)]) == 0
+    assert (folder / "frame_000007.png").is_file()
+    assert cli.main(["vision", "render", "--out", str(tmp_path / "frame.jpgx")]) == 2
+    err = capsys.readouterr().err
+    assert "an image file" in err and "Traceback" not in err
+    assert not (tmp_path / "frame.jpgx").exists()
