@@ -163,4 +163,14 @@ inline const volatile std::sig_atomic_t& stop_on_signals() {
   return stop;
 }
 
+/// vfo-robot-sim --blackout "START:DURATION" [s of simulated time]; the values are validated by RobotSimCore.
+inline std::pair<double, double> parse_blackout(const std::string& s) {
+  const auto colon = s.find(':');
+  try {
+    if (colon != std::string::npos) return {std::stod(s.substr(0, colon)), std::stod(s.substr(colon + 1))};
+  } catch (const std::logic_error&) {
+  }
+  throw std::invalid_argument("--blackout expects START:DURATION, got '" + s + "'");
+}
+
 }  // namespace vfo::cli

@@ -17,20 +17,6 @@
 #include "vfo/lcm/robot_sim_core.hpp"
 #include "vfo/lcm/robot_sim_driver.hpp"
 
-namespace {
-
-/// "START:DURATION" [s of simulated time]; the values are validated by RobotSimCore.
-std::pair<double, double> parse_blackout(const std::string& s) {
-  const auto colon = s.find(':');
-  try {
-    if (colon != std::string::npos) return {std::stod(s.substr(0, colon)), std::stod(s.substr(colon + 1))};
-  } catch (const std::logic_error&) {
-  }
-  throw std::invalid_argument("--blackout expects START:DURATION, got '" + s + "'");
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   const CLI::Validator kNonNegative(
       [](const std::string& text) { return text.rfind('-', 0) == 0 ? "must be >= 0, got " + text : std::string(); },
@@ -97,7 +83,7 @@ int main(int argc, char** argv) {
     params.command_timeout = 1e-3 * command_timeout_ms;
     params.lockstep_wait = 1e-3 * lockstep_wait_ms;
     params.heartbeat_timeout = 1e-3 * heartbeat_timeout_ms;
-    for (const auto& b : blackouts) params.blackouts.push_back(parse_blackout(b));
+    for (const auto& b : blackouts) params.blackouts.push_back(vfo::cli::parse_blackout(b));
     params.start_utime = start_utime >= 0 ? start_utime : vfo::realtime_utime();
     vfo::RobotSimCore robot(*vfo::make_trajectory(config.trajectory), ex, params);
     vfo::RobotSimDriver driver(robot, options);
