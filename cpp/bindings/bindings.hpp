@@ -1,6 +1,8 @@
 #pragma once
 // Shared declarations of the per-topic binding functions of vfo_py._core.
 
+#include <array>
+#include <cstddef>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -25,6 +27,14 @@ void bind_sim(pybind11::module_& m);
 void bind_config(pybind11::module_& m);
 void bind_lcm(pybind11::module_& m);
 void bind_vision(pybind11::module_& m);
+
+/// A list of kind names (kTrackerKinds, …) as a Python tuple of str.
+template <std::size_t N>
+pybind11::tuple names(const std::array<const char*, N>& list) {
+  pybind11::tuple out(N);
+  for (std::size_t i = 0; i < N; ++i) out[i] = pybind11::str(list[i]);
+  return out;
+}
 
 /// "Name(a=1, b=2)" from (field, value) pairs, for the parameter structs' __repr__.
 template <typename... Fields>

@@ -80,14 +80,6 @@ py::object to_python(const toml::node& n) {
   throw py::value_error("TOML dates and times are not used by vfo");
 }
 
-// A list of kind names as a Python tuple of str.
-template <std::size_t N>
-py::tuple names(const std::array<const char*, N>& list) {
-  py::tuple out(N);
-  for (std::size_t i = 0; i < N; ++i) out[i] = py::str(list[i]);
-  return out;
-}
-
 }  // namespace
 
 void bind_config(py::module_& m) {

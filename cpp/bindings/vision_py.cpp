@@ -29,13 +29,6 @@ vision::ImageView view_of(const Gray& image) {
           static_cast<int>(image.shape(1))};
 }
 
-template <std::size_t N>
-py::tuple names(const std::array<const char*, N>& list) {
-  py::tuple out(N);
-  for (std::size_t i = 0; i < N; ++i) out[i] = py::str(list[i]);
-  return out;
-}
-
 }  // namespace
 
 void bind_vision(py::module_& root) {
