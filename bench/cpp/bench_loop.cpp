@@ -27,5 +27,23 @@ void BM_TrackingLoop_step_learning(benchmark::State& state) {
 
 BENCHMARK(BM_TrackingLoop_step_learning);
 
+// The pair the skid memory is meant for: the recommended configuration (observer, half-step
+// prediction), without and with [learning]. The target: at most 1.3 times.
+void BM_TrackingLoop_step_recommended(benchmark::State& state) {
+  static const std::vector<char> comp = paper_compensation();
+  run_tracking_loop(state, default_experiment_config().experiment.loop, comp);
+}
+
+BENCHMARK(BM_TrackingLoop_step_recommended);
+
+void BM_TrackingLoop_step_recommended_learning(benchmark::State& state) {
+  static const std::vector<char> comp = paper_compensation();
+  TrackingLoopParams params = default_experiment_config().experiment.loop;
+  params.learning.enabled = true;
+  run_tracking_loop(state, params, comp);
+}
+
+BENCHMARK(BM_TrackingLoop_step_recommended_learning);
+
 }  // namespace
 }  // namespace vfo::bench

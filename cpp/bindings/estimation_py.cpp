@@ -73,7 +73,10 @@ void bind_estimation(py::module_& m) {
                          "ILC skid correction per place of the floor (kernel regression on a grid).")
       .def(py::init<const LearningParams&, double, double>(), py::arg("params"), py::arg("centre_x"),
            py::arg("centre_y"))
-      .def("update", &SkidMemory::update, py::arg("pose"), py::arg("value"), py::arg("distance"),
+      .def("update",
+           py::overload_cast<const Eigen::Vector3d&, const Eigen::Vector2d&, double, double, double>(
+               &SkidMemory::update),
+           py::arg("pose"), py::arg("value"), py::arg("distance"),
            py::arg("odometer"), py::arg("weight") = 1.0)
       .def("query", [](const SkidMemory& s, const Eigen::Vector3d& pose, double odometer) {
              const SkidMemorySample q = s.query(pose, odometer);

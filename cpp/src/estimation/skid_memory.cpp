@@ -62,9 +62,12 @@ void SkidMemory::resize_grid(double cx, double cy, double cell, int n, int nh) {
   cells_.assign(static_cast<std::size_t>(n) * n * nh, Cell{});
 }
 
-void SkidMemory::clear() noexcept { std::fill(cells_.begin(), cells_.end(), Cell{}); }
+void SkidMemory::clear() noexcept {
+  std::fill(cells_.begin(), cells_.end(), Cell{});
+  epoch_ = 0;
+}
 
-bool SkidMemory::corners(const Eigen::Vector3d& pose, Corners& c) const noexcept {
+bool SkidMemory::locate(const Eigen::Vector3d& pose, Place& c) const noexcept {
   if (!pose.allFinite()) return false;
   const double half = 0.5 * (n_ - 1);
   const double fx = (pose[1] - cx_) / cell_ + half;
@@ -78,6 +81,9 @@ bool SkidMemory::corners(const Eigen::Vector3d& pose, Corners& c) const noexcept
   const double ax = fx - ix, ay = fy - iy, ah = fh - ih0;
   ih0 %= nh_;
   const int ih1 = (ih0 + 1) % nh_;
+  c.ax = ax;
+  c.ay = ay;
+  c.ah = ah;
   int k = 0;
   for (int dh = 0; dh < 2; ++dh) {
     const int ih = dh == 0 ? ih0 : ih1;
@@ -108,39 +114,44 @@ void SkidMemory::commit(Cell& cell) const noexcept {
   }
 }
 
-void SkidMemory::commit_all() noexcept {
-  for (Cell& c : cells_) {
-    if (c.wp > 0.0) commit(c);
-  }
-}
+void SkidMemory::commit_all() noexcept { ++epoch_; }
 
 void SkidMemory::update(const Eigen::Vector3d& pose, const Eigen::Vector2d& value, double distance, double odometer,
+                        double weight) noexcept {
+  Place c;
+  if (locate(pose, c)) update(c, value, distance, odometer, weight);
+}
+
+void SkidMemory::update(const Place& c, const Eigen::Vector2d& value, double distance, double odometer,
                         double weight) noexcept {
   if (!(value.allFinite() && std::isfinite(distance) && distance > 0.0 && std::isfinite(odometer) && weight > 0.0 &&
         weight <= 1.0)) {
     return;
   }
   const double dt = std::min(distance / cell_, 1.0) * weight;  // passes; a jump of more than a cell counts one
-  Corners c;
-  if (!corners(pose, c)) return;
   for (int k = 0; k < 8; ++k) {
     const double w = c.weight[k] * dt;
     if (w <= 0.0) continue;
     Cell& cell = cells_[static_cast<std::size_t>(c.index[k])];
-    if (cell.wp > 0.0 && !(odometer - cell.mark <= params_.pass_gap)) commit(cell);  // an earlier pass
+    if (earlier_pass(cell, odometer)) commit(cell);
     cell.wp += w;
     cell.sp[0] += w * value[0];
     cell.sp[1] += w * value[1];
     cell.mark = odometer;
+    cell.epoch = epoch_;
   }
 }
 
 void SkidMemory::discount(const Eigen::Vector3d& pose, double factor) noexcept {
+  Place c;
+  if (locate(pose, c)) discount(c, factor);
+}
+
+void SkidMemory::discount(const Place& c, double factor) noexcept {
   if (!(factor >= 0.0 && factor < 1.0)) return;
-  Corners c;
-  if (!corners(pose, c)) return;
   for (int k = 0; k < 8; ++k) {
     Cell& cell = cells_[static_cast<std::size_t>(c.index[k])];
+    if (cell.wp > 0.0 && cell.epoch != epoch_) commit(cell);
     const double scale = 1.0 - (1.0 - factor) * c.weight[k];
     cell.w *= scale;
     cell.s[0] *= scale;
@@ -149,21 +160,63 @@ void SkidMemory::discount(const Eigen::Vector3d& pose, double factor) noexcept {
 }
 
 SkidMemorySample SkidMemory::query(const Eigen::Vector3d& pose, double odometer) const noexcept {
+  Place c;
+  if (!locate(pose, c)) return {};
+  return query(c, odometer);
+}
+
+SkidMemorySample SkidMemory::query(const Place& c, double odometer, const Eigen::Vector3d* motion) const noexcept {
   SkidMemorySample out;
-  Corners c;
-  if (!corners(pose, c)) return out;
+  // Each corner's weight and sum with what an earlier pass under way taught it (as commit()
+  // would add it, the cap included); what this pass is learning is not used before it is over.
+  double wk[8], s0k[8], s1k[8];
   double w = 0.0, s0 = 0.0, s1 = 0.0;
   for (int k = 0; k < 8; ++k) {
-    Cell cell = cells_[static_cast<std::size_t>(c.index[k])];
-    // What this pass is learning here is not used before the pass is over.
-    if (cell.wp > 0.0 && !(odometer - cell.mark <= params_.pass_gap)) commit(cell);
-    w += c.weight[k] * cell.w;
-    s0 += c.weight[k] * cell.s[0];
-    s1 += c.weight[k] * cell.s[1];
+    const Cell& cell = cells_[static_cast<std::size_t>(c.index[k])];
+    double cw = cell.w, cs0 = cell.s[0], cs1 = cell.s[1];
+    if (earlier_pass(cell, odometer)) {
+      cw += cell.wp;
+      cs0 += cell.sp[0];
+      cs1 += cell.sp[1];
+      if (cw > params_.memory_passes) {
+        const double scale = params_.memory_passes / cw;
+        cw = params_.memory_passes;
+        cs0 *= scale;
+        cs1 *= scale;
+      }
+    }
+    wk[k] = cw;
+    s0k[k] = cs0;
+    s1k[k] = cs1;
+    w += c.weight[k] * cw;
+    s0 += c.weight[k] * cs0;
+    s1 += c.weight[k] * cs1;
   }
   if (!(w > 1e-9)) return out;
   out.value = Eigen::Vector2d(s0 / w, s1 / w);
   out.confidence = params_.max_share * std::min(1.0, w / params_.confident_passes);
+  if (motion == nullptr) return out;
+  // d/dt of the trilinear weights along the motion: ∂w_k/∂a = ±(product of the other two factors),
+  // a = x/cell, y/cell, θ·bins/2π.
+  const double rx = (*motion)[1] / cell_, ry = (*motion)[2] / cell_, rh = (*motion)[0] * nh_ / kTwoPi;
+  double dw = 0.0, ds0 = 0.0, ds1 = 0.0;
+  int k = 0;
+  for (int dh = 0; dh < 2; ++dh) {
+    const double wh = dh == 0 ? 1.0 - c.ah : c.ah, sh = dh == 0 ? -1.0 : 1.0;
+    for (int dy = 0; dy < 2; ++dy) {
+      const double wy = dy == 0 ? 1.0 - c.ay : c.ay, sy = dy == 0 ? -1.0 : 1.0;
+      for (int dx = 0; dx < 2; ++dx) {
+        const double wx = dx == 0 ? 1.0 - c.ax : c.ax, sx = dx == 0 ? -1.0 : 1.0;
+        const double rate = sx * wy * wh * rx + wx * sy * wh * ry + wx * wy * sh * rh;
+        dw += rate * wk[k];
+        ds0 += rate * s0k[k];
+        ds1 += rate * s1k[k];
+        ++k;
+      }
+    }
+  }
+  out.value_rate = Eigen::Vector2d((ds0 - out.value[0] * dw) / w, (ds1 - out.value[1] * dw) / w);
+  out.confidence_rate = w < params_.confident_passes ? params_.max_share * dw / params_.confident_passes : 0.0;
   return out;
 }
 

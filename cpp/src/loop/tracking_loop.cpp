@@ -262,7 +262,9 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   const Eigen::Vector2d missed_world =
       -((at(newest).error - at(b).error) / dt + params_.vfo.kp * (sum / length));
   const Eigen::Vector2d missed = rotated(-learned.pose[0], missed_world);
-  const SkidMemorySample m = memory_.query(learned.pose, odometer_);
+  SkidMemory::Place place;
+  if (!memory_.locate(learned.pose, place)) return;
+  const SkidMemorySample m = memory_.query(place, odometer_);
   const Eigen::Vector2d previous = m.confidence > 0.0 ? m.value : Eigen::Vector2d::Zero();
   // A place whose miss runs against what it learned (the correction fed there makes the error
   // worse) loses the weight of its earlier passes: its share fades, the next pass relearns it.
@@ -270,7 +272,7 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   if (p.distrust > 0.0 && stored > 1e-8) {
     const double opposition = -missed.dot(previous) / stored;  // 1: the miss undoes all it stored
     if (opposition > 0.0) {
-      memory_.discount(learned.pose,
+      memory_.discount(place,
                        std::exp(-p.distrust * std::min(opposition, 2.0) * learned.distance / memory_.cell_size()));
     }
   }
@@ -279,18 +281,19 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   // u_k is what was fed there: the stored value times its confidence (a faded place relearns from
   // what it fed, not from the value it no longer trusts).
   const Eigen::Vector2d target = (1.0 - p.forgetting) * m.confidence * previous + p.learning_gain * missed;
-  memory_.update(learned.pose, target, learned.distance, odometer_, learned.grip);
+  memory_.update(place, target, learned.distance, odometer_, learned.grip);
 }
 
 void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used, double horizon,
-                                SkidSlip& slip) noexcept {
+                                const ReferenceSample& now, SkidSlip& slip) noexcept {
   const LearningParams& p = params_.learning;
   if (measured != nullptr) learn(*measured);
   // The correction at the pose where the law's command will act, `lead` further along the
   // reference, and its change along the path (fed as v̇_s with the estimator's own).
   const double d = p.smoothing_window;
-  const ReferenceSample now = trajectory_->sample(status_.tau + horizon);
-  const Eigen::Vector3d at = pose_used + (trajectory_->sample(status_.tau + horizon + p.lead).pose() - now.pose());
+  const Eigen::Vector3d at =
+      p.lead > 0.0 ? Eigen::Vector3d(pose_used + (trajectory_->sample(status_.tau + horizon + p.lead).pose() - now.pose()))
+                   : pose_used;
   const SkidMemorySample m = memory_.query(at, odometer_);
   status_.memory_confidence = m.confidence;
   if (!(m.confidence > 0.0)) {
@@ -348,11 +351,11 @@ void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose,
   if (horizon > 0.0) {
     status_.pose_used = predict(t, pose, horizon, status_.skid_slip, slip);
     const ReferenceSample ahead = trajectory_->sample(status_.tau + horizon);
-    if (learning_) apply_memory(measured, status_.pose_used, horizon, slip);
+    if (learning_) apply_memory(measured, status_.pose_used, horizon, ahead, slip);
     status_.control = tracker_.compute(ahead, status_.pose_used, slip);
   } else {
     status_.pose_used = pose;
-    if (learning_) apply_memory(measured, pose, 0.0, slip);
+    if (learning_) apply_memory(measured, pose, 0.0, status_.reference, slip);
     status_.control = tracker_.compute(status_.reference, pose, slip);
   }
   status_.command = wheels_.to_wheels(status_.control.u1, status_.control.u2);

@@ -108,13 +108,28 @@ void validate(const LearningParams& params);
 struct SkidMemorySample {
   Eigen::Vector2d value = Eigen::Vector2d::Zero();  ///< [v_sx^l, v_sy^l] [m/s]
   double confidence = 0.0;                          ///< in [0, max_share]
+  /// With a motion given to query(): d value/dt [m/s²] and d confidence/dt [1/s] along it.
+  Eigen::Vector2d value_rate = Eigen::Vector2d::Zero();
+  double confidence_rate = 0.0;
 };
 
 class SkidMemory {
  public:
+  /// A pose located on the grid: the 8 corners of its cell and their trilinear weights (Σ = 1),
+  /// and its position in the cell (for the derivative along a motion). One located pose serves a
+  /// query, a discount and an update at that pose.
+  struct Place {
+    int index[8];
+    double weight[8];
+    double ax, ay, ah;  // position in the cell along x, y and heading ∈ [0, 1)
+  };
+
   /// The grid centred on (centre_x, centre_y), or the map file's grid and content.
   /// @throws std::invalid_argument on a bad parameter or an unreadable / malformed map file.
   SkidMemory(const LearningParams& params, double centre_x, double centre_y);
+
+  /// Locates pose [θ, x, y]; false off the grid or for a non-finite pose. Never allocates or throws.
+  bool locate(const Eigen::Vector3d& pose, Place& place) const noexcept;
 
   /// Adds the target value `value` ([v_sx^l, v_sy^l]) at pose [θ, x, y] after travelling
   /// `distance` [m] since the last sample, `odometer` [m] the path length travelled so far (the
@@ -123,14 +138,22 @@ class SkidMemory {
   /// Off the grid or with a non-finite input: ignored. Never allocates or throws.
   void update(const Eigen::Vector3d& pose, const Eigen::Vector2d& value, double distance, double odometer,
               double weight = 1.0) noexcept;
+  void update(const Place& place, const Eigen::Vector2d& value, double distance, double odometer,
+              double weight = 1.0) noexcept;
   /// The memory at pose [θ, x, y] at `odometer` [m] (the current pass's learning left out);
   /// confidence 0 off the grid or where nothing was learned.
   SkidMemorySample query(const Eigen::Vector3d& pose, double odometer) const noexcept;
+  /// The same at a located place; with `motion` = [θ̇, ẋ, ẏ] (rad/s, m/s) also the rates of its
+  /// value and confidence along that motion (the exact derivative of the trilinear kernel
+  /// regression inside the cell).
+  SkidMemorySample query(const Place& place, double odometer, const Eigen::Vector3d* motion = nullptr) const noexcept;
   /// Scales the earlier passes' weight and sum (W and S, so its value stays and its confidence and
   /// its share against the pass under way drop) at the corners of pose by 1 − (1 − factor)·w_k,
   /// w_k the corner's trilinear weight; factor ∈ [0, 1]. Never allocates or throws.
   void discount(const Eigen::Vector3d& pose, double factor) noexcept;
+  void discount(const Place& place, double factor) noexcept;
   /// Ends every pass: what they taught joins the values (done by save and by a loop's reset).
+  /// O(1): the passes under way are marked as earlier ones and join on their next use.
   void commit_all() noexcept;
   /// Forgets everything.
   void clear() noexcept;
@@ -159,15 +182,14 @@ class SkidMemory {
     double wp = 0.0;            // the same for the pass under way
     double sp[2] = {0.0, 0.0};
     double mark = 0.0;          // odometer of the last update [m]
+    unsigned epoch = 0;         // commit_all() count at the last update
   };
   void commit(Cell& cell) const noexcept;
-  struct Corners {
-    int index[8];
-    double weight[8];
-  };
+  // True if the cell holds a pass under way that is an earlier one at `odometer`.
+  bool earlier_pass(const Cell& cell, double odometer) const noexcept {
+    return cell.wp > 0.0 && (cell.epoch != epoch_ || !(odometer - cell.mark <= params_.pass_gap));
+  }
   void resize_grid(double cx, double cy, double cell, int n, int nh);
-  // The 8 corners of the cell holding pose and their trilinear weights; false off the grid.
-  bool corners(const Eigen::Vector3d& pose, Corners& c) const noexcept;
   const Cell& cell(int ix, int iy, int ih) const { return cells_[(static_cast<std::size_t>(ih) * n_ + iy) * n_ + ix]; }
 
   LearningParams params_;
@@ -175,6 +197,7 @@ class SkidMemory {
   double cell_ = 0.05;          // [m]
   int n_ = 0;                   // corners per side
   int nh_ = 1;                  // heading bins
+  unsigned epoch_ = 0;          // commit_all() count
   std::vector<Cell> cells_;
 };
 

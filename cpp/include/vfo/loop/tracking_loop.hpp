@@ -146,9 +146,9 @@ class TrackingLoop {
   double tan_sliding_;  // tan(learning.sliding_angle)
   /// ILC on the position error (skid_memory.hpp): learns at the frame q_length/2 back the error
   /// averaged about it, then adds the memory's correction at the coming pose to `slip` (the
-  /// estimate fed to the law at `pose_used`, `horizon` ahead of the frame).
+  /// estimate fed to the law at `pose_used`, `horizon` ahead of the frame; `now` the reference there).
   void apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used, double horizon,
-                    SkidSlip& slip) noexcept;
+                    const ReferenceSample& now, SkidSlip& slip) noexcept;
   void learn(const Eigen::Vector3d& measured) noexcept;
   /// The measured frames of the last Q-filter window while compensating.
   struct LearnedFrame {
