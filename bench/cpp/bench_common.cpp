@@ -52,10 +52,17 @@ std::vector<char> paper_compensation() {
 }
 
 void run_tracking_loop(benchmark::State& state, const TrackingLoopParams& params,
-                       const std::vector<char>& compensation) {
+                       const std::vector<char>& compensation, int warm_passes) {
   const auto& frames = paper_frames();
   TrackingLoop loop(make_trajectory(paper_config().trajectory), params);
   loop.set_reference_start(-paper_config().experiment.schedule.warmup);
+  for (int pass = 0; pass < warm_passes; ++pass) {
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      loop.set_compensation(compensation[k] != 0);
+      loop.step(frames[k].t, frames[k].theta, frames[k].x, frames[k].y);
+    }
+    loop.reset();
+  }
   std::size_t i = 0;
   for (auto _ : state) {
     const Frame& f = frames[i];

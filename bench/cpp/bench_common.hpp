@@ -28,8 +28,10 @@ const ExperimentConfig& paper_config();
 std::vector<char> paper_compensation();
 
 /// The benchmark loop of a TrackingLoop step with `params` on paper_frames(), the compensator
-/// switched per `compensation` (one entry a frame); reset once per pass over the frames.
+/// switched per `compensation` (one entry a frame); reset once per pass over the frames. The
+/// first `warm_passes` passes run before the timing (a skid memory that has learned: the steady
+/// state of a robot on its repeated path).
 void run_tracking_loop(benchmark::State& state, const TrackingLoopParams& params,
-                       const std::vector<char>& compensation);
+                       const std::vector<char>& compensation, int warm_passes = 0);
 
 }  // namespace vfo::bench

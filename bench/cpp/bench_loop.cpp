@@ -9,6 +9,9 @@
 namespace vfo::bench {
 namespace {
 
+// Passes over the frames before a learning benchmark's timing: the memory has learned the path.
+constexpr int kWarmPasses = 3;
+
 void BM_TrackingLoop_step(benchmark::State& state) {
   static const std::vector<char> comp = paper_compensation();
   run_tracking_loop(state, paper_config().experiment.loop, comp);
@@ -22,7 +25,7 @@ void BM_TrackingLoop_step_learning(benchmark::State& state) {
   static const std::vector<char> comp = paper_compensation();
   TrackingLoopParams params = paper_config().experiment.loop;
   params.learning.enabled = true;
-  run_tracking_loop(state, params, comp);
+  run_tracking_loop(state, params, comp, kWarmPasses);
 }
 
 BENCHMARK(BM_TrackingLoop_step_learning);
@@ -40,7 +43,7 @@ void BM_TrackingLoop_step_recommended_learning(benchmark::State& state) {
   static const std::vector<char> comp = paper_compensation();
   TrackingLoopParams params = default_experiment_config().experiment.loop;
   params.learning.enabled = true;
-  run_tracking_loop(state, params, comp);
+  run_tracking_loop(state, params, comp, kWarmPasses);
 }
 
 BENCHMARK(BM_TrackingLoop_step_recommended_learning);

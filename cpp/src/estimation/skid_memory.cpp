@@ -15,6 +15,7 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 constexpr int kMaxCellsPerSide = 4096;
 constexpr int kMaxHeadingBins = 64;
+constexpr double kNegligibleWeight = 1e-12;  // [passes]
 
 }  // namespace
 
@@ -57,6 +58,7 @@ void SkidMemory::resize_grid(double cx, double cy, double cell, int n, int nh) {
   cx_ = cx;
   cy_ = cy;
   cell_ = cell;
+  inv_cell_ = 1.0 / cell;
   n_ = n;
   nh_ = nh;
   cells_.assign(static_cast<std::size_t>(n) * n * nh, Cell{});
@@ -70,12 +72,12 @@ void SkidMemory::clear() noexcept {
 bool SkidMemory::locate(const Eigen::Vector3d& pose, Place& c) const noexcept {
   if (!pose.allFinite()) return false;
   const double half = 0.5 * (n_ - 1);
-  const double fx = (pose[1] - cx_) / cell_ + half;
-  const double fy = (pose[2] - cy_) / cell_ + half;
+  const double fx = (pose[1] - cx_) * inv_cell_ + half;
+  const double fy = (pose[2] - cy_) * inv_cell_ + half;
   if (!(fx >= 0.0 && fy >= 0.0 && fx < n_ - 1 && fy < n_ - 1)) return false;
-  double th = std::fmod(pose[0], kTwoPi);
-  if (th < 0.0) th += kTwoPi;
-  const double fh = th / kTwoPi * nh_;
+  // The heading in bins, wrapped to [0, bins) (a rounding to exactly `bins` wraps to bin 0 below).
+  double fh = pose[0] * (nh_ / kTwoPi);
+  fh -= nh_ * std::floor(fh / nh_);
   const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
   int ih0 = static_cast<int>(fh);
   const double ax = fx - ix, ay = fy - iy, ah = fh - ih0;
@@ -156,6 +158,9 @@ void SkidMemory::discount(const Place& c, double factor) noexcept {
     cell.w *= scale;
     cell.s[0] *= scale;
     cell.s[1] *= scale;
+    // A weight this small is nothing (query() needs 1e-9): cleared, so that repeated discounts
+    // never leave subnormal numbers behind (each costs ~100 cycles in every later sum).
+    if (cell.w < kNegligibleWeight) cell.w = cell.s[0] = cell.s[1] = 0.0;
   }
 }
 
@@ -315,6 +320,7 @@ void SkidMemory::load(const std::string& path) {
   cx_ = cx;
   cy_ = cy;
   cell_ = cell;
+  inv_cell_ = 1.0 / cell;
   n_ = n;
   nh_ = nh;
   cells_ = std::move(cells);

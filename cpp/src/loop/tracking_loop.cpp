@@ -81,6 +81,7 @@ TrackingLoop::TrackingLoop(std::shared_ptr<const Trajectory> trajectory,
       memory_(make_memory(trajectory_.get(), params.learning)),
       learning_(params.learning.enabled),
       tan_sliding_(std::tan(params.learning.sliding_angle)),
+      tan_max_skid_(std::tan(params.observer.max_skid_angle)),
       compensation_(params.compensation) {
   if (!trajectory_) throw std::invalid_argument("TrackingLoop: trajectory must not be null");
   if (!(std::isfinite(params.vision_latency) && params.vision_latency >= 0.0 && params.vision_latency <= 1.0)) {
@@ -105,8 +106,8 @@ void TrackingLoop::reset() noexcept {
   observer_.reset();
   tracker_.reset();
   history_.clear();
-  learned_head_ = 0;
-  learned_size_ = 0;
+  frames_end_ = 0;
+  start_window();
   odometer_ = 0.0;
   memory_.commit_all();
   t0_set_ = t0_fixed_;
@@ -177,82 +178,106 @@ Eigen::Vector3d TrackingLoop::predict(double t, const Eigen::Vector3d& pose, dou
   return q;
 }
 
+namespace {
+
+// cos and sin of an angle, by their Taylor series below 0.1 rad (error < 1e-12: the arcs of one
+// frame interval), by libm above.
+void small_angle_cos_sin(double x, double& c, double& s) noexcept {
+  if (std::abs(x) < 0.1) {
+    const double x2 = x * x;
+    s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+    c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0));
+  } else {
+    s = std::sin(x);
+    c = std::cos(x);
+  }
+}
+
+}  // namespace
+
 void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   const LearningParams& p = params_.learning;
   // The memory learns only while its correction is fed (ILC: the error it sees is the one its
   // own correction left); a window never spans a switch of the compensator.
   if (!compensation_) {
-    learned_size_ = 0;
+    start_window();
     return;
   }
   const Eigen::Vector2d position_error(status_.reference.x - measured[1], status_.reference.y - measured[2]);
   // A wheel at its speed limit (the last command rescaled) cannot follow a larger correction.
   const double wheels_free = status_.command.scale < 1.0 ? 0.0 : 1.0;
-  LearnedFrame frame{status_.t, measured, position_error,
-                     std::abs(history_.at(status_.t)[1]) * filter_.last_interval(), wheels_free};
-  if (learned_size_ == kLearnedFrames) {
-    learned_head_ = (learned_head_ + 1) % kLearnedFrames;
-    --learned_size_;
-  }
-  odometer_ += frame.distance;
-  learned_[(learned_head_ + learned_size_) % kLearnedFrames] = frame;
-  ++learned_size_;
-  const auto at = [&](std::size_t i) -> LearnedFrame& { return learned_[(learned_head_ + i) % kLearnedFrames]; };
-  const std::size_t newest = learned_size_ - 1;
+  const double distance = std::abs(history_.at(status_.t)[1]) * filter_.last_interval();
+  const std::int64_t newest = frames_end_;
+  LearnedFrame& frame = learned_frame(newest);
+  // Running sums from the window's start: a sum over frames (i, j] is sums(j) − sums(i). Over a
+  // run of 10 km they keep a relative error below 1e-11 of a 0.5 m window's.
+  const bool first_of_window = newest == window_begin_;
+  const double path = (first_of_window ? 0.0 : learned_frame(newest - 1).path) + distance;
+  const Eigen::Vector2d error_sum =
+      (first_of_window ? Eigen::Vector2d::Zero() : learned_frame(newest - 1).error_sum) + distance * position_error;
+  frame = LearnedFrame{status_.t, measured, position_error, distance, wheels_free, path, error_sum,
+                       std::cos(measured[0]), std::sin(measured[0])};
+  ++frames_end_;
+  odometer_ += distance;
+  const std::int64_t begin = std::max(window_begin_, frames_end_ - static_cast<std::int64_t>(kLearnedFrames));
+  const auto at = [&](std::int64_t i) -> LearnedFrame& { return learned_frame(i); };
   // Where the wheels slide: the skid the robot really had over the smoothing window ending at
   // this frame (measured displacement minus the commanded one), attributed to the window's centre.
-  std::size_t first = newest;
-  while (first > 0 && at(first - 1).t >= status_.t - p.smoothing_window) --first;
+  std::int64_t first = newest;
+  while (first > begin && at(first - 1).t >= status_.t - p.smoothing_window) --first;
   const LearnedFrame& a = at(first);
-  const std::size_t centre = (first + newest) / 2;
+  const std::int64_t centre = (first + newest) / 2;
   const double span = status_.t - a.t;
   if (span >= 0.5 * p.smoothing_window && a.t >= history_.oldest_start()) {
-    Eigen::Vector3d q = a.pose;
+    // The commanded arcs from a's pose; the heading is carried as (cos, sin), turned by each arc.
+    Eigen::Vector2d q = a.pose.tail<2>();
+    double cos_q = a.cos_theta, sin_q = a.sin_theta;
     double speed = 0.0;
     history_.for_each_piece(a.t, status_.t, [&](double from, double to, const Eigen::Vector2d& u) {
       const double h = to - from;
       const double half = 0.5 * h * u[0];
-      const double chord = std::abs(half) < 1e-6 ? 1.0 : std::sin(half) / half;
-      const double mid = q[0] + half;
-      q[0] += h * u[0];
-      q[1] += h * u[1] * chord * std::cos(mid);
-      q[2] += h * u[1] * chord * std::sin(mid);
+      double cos_half, sin_half;
+      small_angle_cos_sin(half, cos_half, sin_half);
+      const double chord = std::abs(half) < 1e-6 ? 1.0 : sin_half / half;
+      const double cos_mid = cos_q * cos_half - sin_q * sin_half, sin_mid = sin_q * cos_half + cos_q * sin_half;
+      q[0] += h * u[1] * chord * cos_mid;
+      q[1] += h * u[1] * chord * sin_mid;
+      cos_q = cos_mid * cos_half - sin_mid * sin_half;
+      sin_q = sin_mid * cos_half + cos_mid * sin_half;
       speed += h * std::abs(u[1]);
     });
-    const double skid = std::hypot(measured[1] - q[1], measured[2] - q[2]) / span;  // [m/s]
+    const double dx = measured[1] - q[0], dy = measured[2] - q[1];
+    const double skid = std::sqrt(dx * dx + dy * dy) / span;  // [m/s]
     speed /= span;
     const double ratio = speed > 0.0 ? skid / (tan_sliding_ * speed) : 2.0;  // 1 at the sliding angle
     at(centre).grip *= std::clamp(3.0 - 2.0 * ratio, 0.0, 1.0);  // 1 → 0 from 1 to 1.5 times the angle
   } else {
     at(centre).grip = 0.0;  // not measured: learn nothing there
   }
+  // The latest frame up to the centre (whose sliding is known) where the wheels slid.
+  for (std::int64_t i = std::max(grip_scanned_, begin); i <= centre; ++i) {
+    if (at(i).grip < 1.0) last_slide_ = i;
+  }
+  grip_scanned_ = centre;
   // The Q-filter: the error averaged over q_length of path about the frame learned, which lies
-  // at least half that length and the smoothing window's centre behind the newest frame.
+  // at least half that length and the smoothing window's centre behind the newest frame: c is the
+  // latest frame up to the centre with at least half_q of path after it, b the latest frame with
+  // at least half_q of path between it and c (both only move forward).
   const double half_q = 0.5 * p.q_length;
-  std::size_t c = newest;
-  double ahead = 0.0;
-  while (c > 0 && (c > centre || ahead < half_q)) {
-    ahead += at(c).distance;
-    --c;
-  }
-  if (c > centre || ahead < half_q) return;
-  double behind = 0.0;
-  std::size_t b = c;
-  while (b > 0 && behind < half_q) {
-    behind += at(b).distance;
-    --b;
-  }
-  if (behind < half_q) return;
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  double length = 0.0;
-  // Learning at c needs grip there (its weight) and no slide at all from c up to the newest frame
-  // whose sliding is known: the slide's error ahead of c within the window would be charged to c.
-  bool slid_ahead = false;
-  for (std::size_t i = b + 1; i <= newest; ++i) {
-    sum += at(i).distance * at(i).error;
-    length += at(i).distance;
-    slid_ahead = slid_ahead || (i > c && i <= centre && at(i).grip < 1.0);
-  }
+  const double path_now = at(newest).path;
+  learn_c_ = std::max(learn_c_, begin);
+  while (learn_c_ + 1 <= centre && path_now - at(learn_c_ + 1).path >= half_q) ++learn_c_;
+  const std::int64_t c = learn_c_;
+  if (c > centre || path_now - at(c).path < half_q) return;
+  learn_b_ = std::max(learn_b_, begin);
+  while (learn_b_ + 1 <= c && at(c).path - at(learn_b_ + 1).path >= half_q) ++learn_b_;
+  const std::int64_t b = learn_b_;
+  if (at(c).path - at(b).path < half_q) return;
+  // Learning at c needs grip there (its weight) and no slide at all from c up to the centre: the
+  // slide's error ahead of c within the window would be charged to c.
+  const bool slid_ahead = last_slide_ > c;
+  const Eigen::Vector2d sum = at(newest).error_sum - at(b).error_sum;
+  const double length = path_now - at(b).path;
   const LearnedFrame& learned = at(c);
   const double dt = status_.t - at(b).t;
   if (!(length > 0.0) || !(dt > 0.0)) return;
@@ -261,7 +286,8 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   // first-order model: ILC's learning operator L), in the robot frame at the frame learned.
   const Eigen::Vector2d missed_world =
       -((at(newest).error - at(b).error) / dt + params_.vfo.kp * (sum / length));
-  const Eigen::Vector2d missed = rotated(-learned.pose[0], missed_world);
+  const Eigen::Vector2d missed(learned.cos_theta * missed_world[0] + learned.sin_theta * missed_world[1],
+                               -learned.sin_theta * missed_world[0] + learned.cos_theta * missed_world[1]);
   SkidMemory::Place place;
   if (!memory_.locate(learned.pose, place)) return;
   const SkidMemorySample m = memory_.query(place, odometer_);
@@ -289,12 +315,12 @@ void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Ve
   const LearningParams& p = params_.learning;
   if (measured != nullptr) learn(*measured);
   // The correction at the pose where the law's command will act, `lead` further along the
-  // reference, and its change along the path (fed as v̇_s with the estimator's own).
-  const double d = p.smoothing_window;
-  const Eigen::Vector3d at =
-      p.lead > 0.0 ? Eigen::Vector3d(pose_used + (trajectory_->sample(status_.tau + horizon + p.lead).pose() - now.pose()))
-                   : pose_used;
-  const SkidMemorySample m = memory_.query(at, odometer_);
+  // reference, and its rate along the reference's motion there (fed as v̇_s with the estimator's own).
+  const ReferenceSample there = p.lead > 0.0 ? trajectory_->sample(status_.tau + horizon + p.lead) : now;
+  const Eigen::Vector3d at = p.lead > 0.0 ? Eigen::Vector3d(pose_used + (there.pose() - now.pose())) : pose_used;
+  const Eigen::Vector3d motion(there.u1, there.dx, there.dy);
+  SkidMemory::Place place;
+  const SkidMemorySample m = memory_.locate(at, place) ? memory_.query(place, odometer_, compensation_ ? &motion : nullptr) : SkidMemorySample{};
   status_.memory_confidence = m.confidence;
   if (!(m.confidence > 0.0)) {
     status_.memory_correction.setZero();
@@ -304,26 +330,29 @@ void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Ve
     return Eigen::Vector2d(std::clamp(v[0], -p.max_correction, p.max_correction),
                            std::clamp(v[1], -p.max_correction, p.max_correction));
   };
-  status_.memory_correction = m.confidence * clamped(m.value);
+  const Eigen::Vector2d value = clamped(m.value);
+  status_.memory_correction = m.confidence * value;
   if (!compensation_) return;
+  const double cos_t = std::cos(pose_used[0]), sin_t = std::sin(pose_used[0]);
+  const auto to_world = [&](const Eigen::Vector2d& v) {
+    return Eigen::Vector2d(cos_t * v[0] - sin_t * v[1], sin_t * v[0] + cos_t * v[1]);
+  };
   // The estimator's sliding guard on the sum: past max_skid_angle the contacts slide and a
   // compensation would only demand grip the ground does not have, so the correction fades out
   // between one and two times that angle.
-  const double limit = std::tan(params_.observer.max_skid_angle) * std::abs(now.u2);
-  const Eigen::Vector2d corrected = slip.v_s + rotated(pose_used[0], status_.memory_correction);
+  const double limit = tan_max_skid_ * std::abs(now.u2);
+  const Eigen::Vector2d corrected = slip.v_s + to_world(status_.memory_correction);
   const double norm = corrected.norm();
   const double guard = norm <= limit ? 1.0 : limit > 0.0 ? std::max(0.0, 2.0 - norm / limit) : 0.0;
   status_.memory_correction *= guard;
-  const Eigen::Vector2d world = rotated(pose_used[0], status_.memory_correction);
+  const Eigen::Vector2d world = to_world(status_.memory_correction);
   slip.v_s += world;
-  const Eigen::Vector3d back = at + (trajectory_->sample(status_.tau + horizon + p.lead - 0.5 * d).pose() - now.pose());
-  const Eigen::Vector3d front = at + (trajectory_->sample(status_.tau + horizon + p.lead + 0.5 * d).pose() - now.pose());
-  const SkidMemorySample m0 = memory_.query(back, odometer_);
-  const SkidMemorySample m1 = memory_.query(front, odometer_);
-  // d/dt R(θ) c·M = θ' J R(θ) c·M + R(θ) c·dM/dt along the path.
+  // d/dt R(θ) c·M = θ' J R(θ) c·M + R(θ) d(c·M)/dt along the path (a clamped axis does not change).
+  const Eigen::Vector2d value_rate(std::abs(m.value[0]) < p.max_correction ? m.value_rate[0] : 0.0,
+                                   std::abs(m.value[1]) < p.max_correction ? m.value_rate[1] : 0.0);
   const double heading_rate = now.u1 + slip.omega_s;
-  const Eigen::Vector2d rate_local = guard * (m1.confidence * clamped(m1.value) - m0.confidence * clamped(m0.value)) / d;
-  slip.dv_s += heading_rate * Eigen::Vector2d(-world[1], world[0]) + rotated(pose_used[0], rate_local);
+  const Eigen::Vector2d rate_local = guard * (m.confidence_rate * value + m.confidence * value_rate);
+  slip.dv_s += heading_rate * Eigen::Vector2d(-world[1], world[0]) + to_world(rate_local);
 }
 
 void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose,

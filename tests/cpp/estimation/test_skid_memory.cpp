@@ -144,5 +144,65 @@ TEST(SkidMemory, DiscountFadesTheConfidenceNotTheValue) {
   EXPECT_NEAR(m.query(corner, 10.0).confidence, 0.125 * before.confidence, 1e-12);
 }
 
+// The rate along a motion is the derivative of the query: a central difference of queries a
+// microsecond apart along the motion, inside one cell, agrees to 1e-6 of the scale.
+TEST(SkidMemory, RateAlongAMotionIsTheDerivativeOfTheQuery) {
+  LearningParams p = on();
+  p.confident_passes = 2.0;  // below it, the confidence grows with the weight: its rate is not 0
+  SkidMemory m(p, 0.0, 0.0);
+  double odometer = 0.0;
+  for (int k = 0; k < 40; ++k) {  // a few places with different values and weights
+    const double x = -0.2 + 0.011 * k, y = 0.05 * std::sin(0.3 * k), th = 0.15 * k;
+    m.update(Eigen::Vector3d(th, x, y), Eigen::Vector2d(0.02 * std::cos(0.5 * k), -0.03 + 0.001 * k), 0.004 + 0.0005 * k,
+             odometer += 0.01, 0.3 + 0.015 * k);
+  }
+  m.commit_all();
+  const Eigen::Vector3d motion(2.5, 0.7, -0.4);  // [rad/s, m/s, m/s]
+  int checked = 0;
+  for (int k = 0; k < 30; ++k) {
+    const Eigen::Vector3d pose(0.1 + 0.13 * k, -0.19 + 0.0123 * k, 0.043 * std::sin(0.7 * k) + 0.002);
+    SkidMemory::Place place;
+    ASSERT_TRUE(m.locate(pose, place));
+    const double h = 1e-6;
+    SkidMemory::Place before, after;
+    ASSERT_TRUE(m.locate(pose - h * motion, before));
+    ASSERT_TRUE(m.locate(pose + h * motion, after));
+    // Only where both neighbours are in the same cell (the kernel is smooth only inside one).
+    bool same = true;
+    for (int i = 0; i < 8; ++i) same = same && before.index[i] == place.index[i] && after.index[i] == place.index[i];
+    const SkidMemorySample q = m.query(place, odometer, &motion);
+    if (!same || !(q.confidence > 0.0)) continue;
+    const SkidMemorySample q0 = m.query(before, odometer), q1 = m.query(after, odometer);
+    const Eigen::Vector2d rate = (q1.value - q0.value) / (2.0 * h);
+    EXPECT_NEAR(q.value_rate[0], rate[0], 1e-6 * (1.0 + rate.norm())) << k;
+    EXPECT_NEAR(q.value_rate[1], rate[1], 1e-6 * (1.0 + rate.norm())) << k;
+    EXPECT_NEAR(q.confidence_rate, (q1.confidence - q0.confidence) / (2.0 * h), 1e-6) << k;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+  // Without a motion, no rate.
+  SkidMemory::Place place;
+  ASSERT_TRUE(m.locate(Eigen::Vector3d(0.3, -0.1, 0.01), place));
+  EXPECT_EQ(m.query(place, odometer).value_rate, Eigen::Vector2d::Zero());
+}
+
+// commit_all() (a loop's reset) ends every pass at once: what they taught is used at once, as if
+// the robot had gone pass_gap away, and a map saved after it loads to the same answers.
+TEST(SkidMemory, CommitAllEndsEveryPassAtOnce) {
+  SkidMemory m(on(), 0.0, 0.0);
+  const Eigen::Vector3d pose(0.3, 0.1, -0.2);
+  double odometer = 0.0;
+  for (int k = 0; k < 5; ++k) m.update(pose, Eigen::Vector2d(0.01, -0.05), 0.01, odometer += 0.01);
+  EXPECT_EQ(m.query(pose, odometer).confidence, 0.0);
+  const SkidMemorySample later = m.query(pose, odometer + 1.01 * on().pass_gap);
+  m.commit_all();
+  const SkidMemorySample now = m.query(pose, odometer);
+  EXPECT_EQ(now.confidence, later.confidence);
+  EXPECT_EQ(now.value, later.value);
+  // A new pass after it is held apart again.
+  m.update(pose, Eigen::Vector2d(0.05, 0.05), 0.01, odometer += 0.01);
+  EXPECT_EQ(m.query(pose, odometer).value, now.value);
+}
+
 }  // namespace
 }  // namespace vfo

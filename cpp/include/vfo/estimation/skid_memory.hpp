@@ -195,6 +195,7 @@ class SkidMemory {
   LearningParams params_;
   double cx_ = 0.0, cy_ = 0.0;  // grid centre [m]
   double cell_ = 0.05;          // [m]
+  double inv_cell_ = 20.0;      // 1 / cell_ [1/m]
   int n_ = 0;                   // corners per side
   int nh_ = 1;                  // heading bins
   unsigned epoch_ = 0;          // commit_all() count

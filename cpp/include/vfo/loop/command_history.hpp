@@ -44,16 +44,21 @@ class CommandHistory {
     return Eigen::Vector2d::Zero();
   }
   /// Calls f(from, to, u) for the constant pieces of the applied command over [a, b].
+  /// (The starts increase, so the pieces are the entries from the one applied at a on: found from
+  /// the newest back, then walked forward.)
   template <typename F> void for_each_piece(double a, double b, F&& f) const noexcept {
-    for (double from = a; from < b;) {
-      double to = b;
-      for (std::size_t i = 0; i < size_; ++i) {
-        const double s = entries_[index(i)].start;
-        if (s > from && s < to) to = s;
-      }
-      f(from, to, at(from));
-      from = to;
+    if (!(a < b)) return;
+    std::size_t i = size_;  // entries [0, i) start at or before a
+    while (i > 0 && !(entries_[index(i - 1)].start <= a)) --i;
+    Eigen::Vector2d u = i > 0 ? entries_[index(i - 1)].u : Eigen::Vector2d::Zero();
+    double from = a;
+    for (; i < size_ && entries_[index(i)].start < b; ++i) {
+      const Entry& e = entries_[index(i)];
+      f(from, e.start, u);
+      from = e.start;
+      u = e.u;
     }
+    f(from, b, u);
   }
 
  private:

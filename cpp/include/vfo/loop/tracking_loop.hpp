@@ -143,25 +143,42 @@ class TrackingLoop {
   WheelMapping wheels_;
   SkidMemory memory_;
   bool learning_;
-  double tan_sliding_;  // tan(learning.sliding_angle)
+  double tan_sliding_;   // tan(learning.sliding_angle)
+  double tan_max_skid_;  // tan(observer.max_skid_angle)
   /// ILC on the position error (skid_memory.hpp): learns at the frame q_length/2 back the error
   /// averaged about it, then adds the memory's correction at the coming pose to `slip` (the
   /// estimate fed to the law at `pose_used`, `horizon` ahead of the frame; `now` the reference there).
   void apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used, double horizon,
                     const ReferenceSample& now, SkidSlip& slip) noexcept;
   void learn(const Eigen::Vector3d& measured) noexcept;
-  /// The measured frames of the last Q-filter window while compensating.
+  /// The measured frames of the last Q-filter window while compensating, numbered from the
+  /// loop's reset (frame i in slot i mod kLearnedFrames).
   struct LearnedFrame {
     double t = 0.0;                                         // [s]
     Eigen::Vector3d pose = Eigen::Vector3d::Zero();         // [rad, m, m]
     Eigen::Vector2d error = Eigen::Vector2d::Zero();        // reference − pose, world frame [m]
     double distance = 0.0;                                  // since the previous frame [m]
     double grip = 1.0;                                      // 1: wheels gripping, 0: sliding [-]
+    double path = 0.0;                                      // Σ distance from the window's start [m]
+    Eigen::Vector2d error_sum = Eigen::Vector2d::Zero();    // Σ distance · error from it [m²]
+    double cos_theta = 1.0, sin_theta = 0.0;                // of pose[0]
   };
   static constexpr std::size_t kLearnedFrames = 128;
   std::array<LearnedFrame, kLearnedFrames> learned_{};
-  std::size_t learned_head_ = 0;  // index of the oldest
-  std::size_t learned_size_ = 0;
+  LearnedFrame& learned_frame(std::int64_t i) noexcept {
+    return learned_[static_cast<std::size_t>(i) % kLearnedFrames];
+  }
+  /// A new window from the next frame on (at a reset and while not compensating).
+  void start_window() noexcept {
+    window_begin_ = learn_c_ = learn_b_ = grip_scanned_ = frames_end_;
+    last_slide_ = frames_end_ - 1;
+  }
+  std::int64_t frames_end_ = 0;    // the next frame's number
+  std::int64_t window_begin_ = 0;  // the window's first frame
+  std::int64_t learn_c_ = 0;       // the frame learned last (the Q-window's centre)
+  std::int64_t learn_b_ = 0;       // the frame before the Q-window's start
+  std::int64_t grip_scanned_ = 0;  // frames up to this one were checked for a slide
+  std::int64_t last_slide_ = -1;   // the latest of them where the wheels slid
   double odometer_ = 0.0;  // path travelled while learning [m]: the memory's clock
   /// The pose at exposure time t carried forward by `horizon` over the commands applied meanwhile
   /// (from t on) and the last one after them, with the skid-slip `estimate` added (its
