@@ -108,6 +108,7 @@ void TrackingLoop::reset() noexcept {
   learned_head_ = 0;
   learned_size_ = 0;
   odometer_ = 0.0;
+  compensating_since_ = std::numeric_limits<double>::quiet_NaN();
   memory_.commit_all();
   t0_set_ = t0_fixed_;
   status_ = TrackingStatus{};
@@ -183,8 +184,10 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   // own correction left); a window never spans a switch of the compensator.
   if (!compensation_) {
     learned_size_ = 0;
+    compensating_since_ = std::numeric_limits<double>::quiet_NaN();
     return;
   }
+  if (!std::isfinite(compensating_since_)) compensating_since_ = status_.t;
   const Eigen::Vector2d position_error(status_.reference.x - measured[1], status_.reference.y - measured[2]);
   // A wheel at its speed limit (the last command rescaled) cannot follow a larger correction.
   const double wheels_free = status_.command.scale < 1.0 ? 0.0 : 1.0;
@@ -243,6 +246,9 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
     --b;
   }
   if (behind < half_q) return;
+  // ILC's identical initial condition: a pass teaches what repeats only once the loop's own
+  // transient after the compensator was switched on (or the loop started) has died out.
+  if (at(b).t < compensating_since_ + p.settle) return;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   double length = 0.0;
   // Learning at c needs grip there (its weight) and no slide at all from c up to the newest frame

@@ -67,9 +67,10 @@ ExperimentTrace run(const ExperimentConfig& c, std::uint64_t seed = 1) {
 }
 
 // Measured (vision seed 1, Table 1 schedule, learning from the start of the warm-up; the memory
-// learns while compensating): steady-state RMS ON without / with learning A 2.93 / 1.73 mm,
-// B 3.29 / 2.24 mm, C 10.23 / 7.19 mm; ON/OFF A 0.211 / 0.153, B 0.189 / 0.157, C 0.285 / 0.225
-// (C was 6.68 mm before places that disagree lost their weight: the price of the safety below).
+// learns while compensating, from `settle` = 0.5 s after each switch ON): steady-state RMS ON
+// without / with learning A 2.93 / 1.80 mm, B 3.29 / 2.25 mm, C 10.23 / 7.17 mm; ON/OFF A 0.211 /
+// 0.156, B 0.189 / 0.157, C 0.285 / 0.225 (C was 6.68 mm before places that disagree lost their
+// weight: the price of the safety below; 7.19 mm before `settle`).
 TEST(SkidLearning, MemoryHelpsOnThePaperGrounds) {
   for (const char* g : {"A", "B", "C"}) {
     SCOPED_TRACE(g);
@@ -83,6 +84,19 @@ TEST(SkidLearning, MemoryHelpsOnThePaperGrounds) {
   EXPECT_LE(rms_of(run(config_on("A", true))).ratio(), 0.2);
   EXPECT_LE(rms_of(run(config_on("B", true))).ratio(), 0.2);
   EXPECT_LE(rms_of(run(config_on("C", true))).on_steady, 0.75 * rms_of(run(config_on("C", false))).on_steady);
+}
+
+// A uniform floor has no skid that varies by place: the memory must not make it worse. Before
+// `settle` it learned the loop's transient after each switch ON and fed it back a lap later
+// (C with mu_variation 0: 0.90 → 1.70 mm). Measured (vision seed 1): 0.90 / 0.89 mm.
+TEST(SkidLearning, UniformFloorIsNoWorse) {
+  ExperimentConfig off = config_on("C", false), on = config_on("C", true);
+  off.experiment.ground.mu_variation = on.experiment.ground.mu_variation = 0.0;
+  const Rms a = rms_of(run(off)), b = rms_of(run(on));
+  std::printf("uniform C steady-state RMS ON %.2f / %.2f mm (without / with learning)\n", 1e3 * a.on_steady,
+              1e3 * b.on_steady);
+  EXPECT_LE(b.on_steady, a.on_steady);
+  EXPECT_LE(b.ratio(), a.ratio());
 }
 
 TEST(SkidLearning, OffByDefaultLeavesTheTraceBitIdentical) {

@@ -186,6 +186,9 @@ template <typename V> void visit(V& v, LearningParams& p) {
     closed(1e-3, 1.5, "an angle below π/2 (the memory's own check)"));
   v("pass_gap", p.pass_gap, "m", "path travelled away from a place after which its next visit is a new pass",
     closed(0.0, 1e3, "≥ 0 (the memory's own check)"));
+  v("settle", p.settle, "s",
+    "time after the compensator is switched on before the memory learns (the loop's own transient)",
+    closed(0.0, 1e3, "≥ 0 (the memory's own check)"));
   v("distrust", p.distrust, "-",
     "how fast a place whose miss opposes what it learned loses its earlier passes (0: never)",
     closed(0.0, 1e3, "≥ 0 (the memory's own check)"));

@@ -32,6 +32,10 @@
 ///    `sliding_angle`, or a wheel hit its speed limit, a larger correction only makes the robot
 ///    slide more (the compensation demands grip the ground does not have), so those places — and
 ///    the places whose Q window holds a slide ahead of them — learn nothing.
+///  - ILC's identical initial condition: after the compensator is switched on (or the loop starts)
+///    nothing is learned for `settle` (the Q window must begin after it): the loop's own transient
+///    does not repeat, and learned it came back a lap later as a fake skid (uniform C: 0.90 →
+///    1.70 mm with learning; with `settle` 0.5 s: 0.89 mm, and C 7.17 mm instead of 7.19).
 /// Only while compensating: the memory learns the error its own correction left.
 /// The map is indexed by place and direction of travel, not by the reference's phase: the skid
 /// belongs to the floor, so any path that returns to a place uses it and an unseen place has
@@ -85,6 +89,10 @@ struct LearningParams {
   double sliding_angle = 0.3;
   /// Path travelled away from a place after which the next visit is a new pass [m].
   double pass_gap = 0.3;
+  /// Time after the compensator is switched on (or the loop starts) before a Q window may begin
+  /// [s]: ILC's identical-initial-condition assumption — the loop's own transient (the VFO
+  /// heading's ≈ 1/k1 = 0.5 s with the default law) does not repeat, so it is not learned.
+  double settle = 0.5;
   /// Distrust of a place whose observed miss opposes what it learned. With o = −(miss · stored) /
   /// |stored|² (1: the miss −(ė + kp e) undoes all the place stored — its correction makes the
   /// error worse: a map of another floor, or a shifted one), each frame learned there cuts the

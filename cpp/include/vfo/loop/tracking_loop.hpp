@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -144,6 +145,7 @@ class TrackingLoop {
   SkidMemory memory_;
   bool learning_;
   double tan_sliding_;  // tan(learning.sliding_angle)
+  double compensating_since_ = std::numeric_limits<double>::quiet_NaN();  // [s] start of this ON stretch
   /// ILC on the position error (skid_memory.hpp): learns at the frame q_length/2 back the error
   /// averaged about it, then adds the memory's correction at the coming pose to `slip` (the
   /// estimate fed to the law at `pose_used`, `horizon` ahead of the frame).
