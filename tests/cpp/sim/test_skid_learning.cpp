@@ -202,8 +202,8 @@ std::string learned_map(const std::string& ground, const std::string& name) {
 
 // The map learned on C (30 s) loaded on B, and the same map shifted by 0.5 m on C: after 2 laps
 // no worse than the observer alone (the places whose miss opposes what they learned lose it).
-// Measured: B alone 3.57 mm, with C's map 3.25 mm (12.5 mm without `distrust`); C alone 13.67 mm,
-// with the shifted map 8.50 mm (14.7 mm without).
+// Measured: B alone 3.57 mm, with C's map 3.38 mm (3.25 before `settle`, 12.5 mm without `distrust`); C alone 13.67 mm,
+// with the shifted map 8.43 mm (8.50 before `settle`, 14.7 mm without `distrust`).
 TEST(SkidLearning, MapOfAnotherFloorDoesNoHarmAfterTwoLaps) {
   const std::string map = learned_map("C", "skid_map_C.txt");
   const double alone = rms_after_two_laps(run(short_run("B", false)));
