@@ -109,6 +109,7 @@ void TrackingLoop::reset() noexcept {
   frames_end_ = 0;
   start_window();
   odometer_ = 0.0;
+  compensating_since_ = std::numeric_limits<double>::quiet_NaN();
   memory_.commit_all();
   t0_set_ = t0_fixed_;
   status_ = TrackingStatus{};
@@ -203,6 +204,8 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
     start_window();
     return;
   }
+  if (!std::isfinite(compensating_since_)) compensating_since_ = status_.t;
+  if (!std::isfinite(compensating_since_)) compensating_since_ = status_.t;
   const Eigen::Vector2d position_error(status_.reference.x - measured[1], status_.reference.y - measured[2]);
   // A wheel at its speed limit (the last command rescaled) cannot follow a larger correction.
   const double wheels_free = status_.command.scale < 1.0 ? 0.0 : 1.0;
@@ -273,6 +276,9 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   while (learn_b_ + 1 <= c && at(c).path - at(learn_b_ + 1).path >= half_q) ++learn_b_;
   const std::int64_t b = learn_b_;
   if (at(c).path - at(b).path < half_q) return;
+  // ILC's identical initial condition: a pass teaches what repeats only once the loop's own
+  // transient after the compensator was switched on (or the loop started) has died out.
+  if (at(b).t < compensating_since_ + p.settle) return;
   // Learning at c needs grip there (its weight) and no slide at all from c up to the centre: the
   // slide's error ahead of c within the window would be charged to c.
   const bool slid_ahead = last_slide_ > c;

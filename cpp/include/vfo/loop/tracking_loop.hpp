@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -145,6 +146,7 @@ class TrackingLoop {
   bool learning_;
   double tan_sliding_;   // tan(learning.sliding_angle)
   double tan_max_skid_;  // tan(observer.max_skid_angle)
+  double compensating_since_ = std::numeric_limits<double>::quiet_NaN();  // [s] start of this ON stretch
   /// ILC on the position error (skid_memory.hpp): learns at the frame q_length/2 back the error
   /// averaged about it, then adds the memory's correction at the coming pose to `slip` (the
   /// estimate fed to the law at `pose_used`, `horizon` ahead of the frame; `now` the reference there).
@@ -172,6 +174,7 @@ class TrackingLoop {
   void start_window() noexcept {
     window_begin_ = learn_c_ = learn_b_ = grip_scanned_ = frames_end_;
     last_slide_ = frames_end_ - 1;
+    compensating_since_ = std::numeric_limits<double>::quiet_NaN();
   }
   std::int64_t frames_end_ = 0;    // the next frame's number
   std::int64_t window_begin_ = 0;  // the window's first frame
