@@ -4,6 +4,7 @@
 #include "vfo/estimation/kalman_axis.hpp"
 #include "vfo/estimation/pose_filter.hpp"
 #include "vfo/estimation/skid_slip_estimator.hpp"
+#include "vfo/estimation/skid_map_file.hpp"
 #include "vfo/estimation/skid_memory.hpp"
 #include "vfo/estimation/skid_slip_observer.hpp"
 
@@ -124,6 +125,17 @@ void bind_estimation(py::module_& m) {
       .def_property_readonly("cell_size", &SkidMemory::cell_size)
       .def_property_readonly("cells", &SkidMemory::cells)
       .def_property_readonly("heading_bins", &SkidMemory::heading_bins);
+  m.def(
+      "save_map_atomically",
+      [](const SkidMemory& memory, const std::string& path) {
+        const MapSaveResult r = save_map_atomically(memory, path);
+        if (!r.ok) throw std::invalid_argument(r.error);
+      },
+      py::arg("memory"), py::arg("path"),
+      "Writes the memory's map to path through a checked temporary renamed over it (vfo-station's "
+      "save at a run's end). Raises ValueError (one line) on failure; path is then left as it was.");
+  m.def("memory_hash", &memory_hash, py::arg("memory"),
+        "FNV-1a 64 of the memory's content (0: empty): vfo-station's status map_hash.");
 
   StructBinder<SkidSlipEstimate>(m, "SkidSlipEstimate", "Estimate (29)-(33) and its local frame.")
       .field("slip", &SkidSlipEstimate::slip)

@@ -98,6 +98,12 @@ void bind_lcm(py::module_& m) {
            "The answer to the last operator command, encoded (vfo_lcm.station_command_ack_t).")
       .def_property_readonly("runs_completed", &StationCore::runs_completed,
                              "Runs that ended normally (the vision stopped at the experiment's end).")
+      .def_property_readonly("run_ends", &StationCore::run_ends,
+                             "Ends of runs that tracked (STOP, run complete, FAULT): vfo-station saves "
+                             "the skid map at each.")
+      .def("memory", [](const StationCore& c) -> const SkidMemory& { return c.loop().memory(); },
+           py::return_value_policy::reference_internal,
+           "The loop's skid memory ([learning]; a minimal empty grid while learning is off).")
       .def_property_readonly("command",
                              [](const StationCore& c) {
                                const auto& k = c.command();

@@ -13,7 +13,7 @@ target_link_libraries(vfo_lcm_common PUBLIC vfo::config vfo::lcm_types)
 target_link_libraries(vfo_lcm_common PRIVATE vfo::warnings GLib2::glib PkgConfig::VFO_SODIUM)
 
 add_library(vfo_station STATIC frame_guard.cpp station_config.cpp station_core.cpp station_driver.cpp
-                               station_lcm.cpp)
+                               station_lcm.cpp station_map.cpp)
 add_library(vfo::station ALIAS vfo_station)
 target_link_libraries(vfo_station PUBLIC vfo::lcm_common vfo::config vfo::tracking)
 target_link_libraries(vfo_station PRIVATE vfo::warnings GLib2::glib)

@@ -8,6 +8,7 @@
 
 #include "saturate.hpp"
 #include "vfo/config/range_check.hpp"
+#include "vfo/estimation/skid_map_file.hpp"
 #include "vfo/lcm/station_lcm.hpp"
 #include "vfo/util/validate.hpp"
 
@@ -63,6 +64,7 @@ StationCore::StationCore(std::shared_ptr<const Trajectory> trajectory,
   status_.watchdog_timeout = params.watchdog_timeout;
   status_.autostart = params.autostart ? 1 : 0;
   status_.config_hash = params.config_hash;
+  status_.map_hash = memory_hash(loop_.memory());  // once: hashing reads the whole grid
   command_.frame_sequence = -1;
   command_.source = mtv3_wheel_cmd_t::SOURCE_IDLE;
   ack_.command_sequence = -1;
@@ -156,6 +158,7 @@ void StationCore::track(const PoseFrame& frame, double t, bool reinit) noexcept 
   }
   reinit_pending_ = false;
   const TrackingStatus& s = loop_.step(t, frame.theta, frame.x, frame.y);
+  tracked_since_end_ = true;
   if (!std::isfinite(s.command.omega_left) || !std::isfinite(s.command.omega_right) ||
       !std::isfinite(s.control.e[1]) || !std::isfinite(s.control.e[2])) {
     // Never seen with gated input, but a NaN must not reach the wheels or the operator.
@@ -186,8 +189,16 @@ void StationCore::set_auth_counters(const AuthCounters& c) noexcept {
 }
 
 void StationCore::enter_fault() noexcept {
-  if (!fault_) ++status_.watchdog_trips;
+  if (!fault_) {
+    ++status_.watchdog_trips;
+    end_run();
+  }
   fault_ = true;
+}
+
+void StationCore::end_run() noexcept {
+  if (tracked_since_end_) ++run_ends_;
+  tracked_since_end_ = false;
 }
 
 bool StationCore::handle_station_command(const void* data, int size, double now) noexcept {
@@ -265,6 +276,7 @@ bool StationCore::check_watchdog(double now) noexcept {
       last_valid_tau_ >= params_.run_end - 1.5 * params_.frame_period) {
     // The vision ended with the run: complete, ready for the next one (a new reference).
     ++runs_completed_;
+    end_run();
     running_ = params_.autostart;
     reference_started_ = false;
     seen_valid_ = false;
@@ -293,6 +305,7 @@ const vfo_lcm::mtv3_wheel_cmd_t& StationCore::watchdog_command(double now) noexc
 }
 
 const vfo_lcm::mtv3_wheel_cmd_t& StationCore::stop(double now) noexcept {
+  end_run();
   running_ = false;
   reference_started_ = false;
   last_valid_tau_ = -std::numeric_limits<double>::infinity();

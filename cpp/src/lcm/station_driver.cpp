@@ -40,7 +40,7 @@ const char* state_name(std::int8_t state) {
 }  // namespace
 
 StationDriver::StationDriver(StationCore& core, const StationDriverOptions& options)
-    : core_(core), options_(validated(options)), lcm_(options.lcm) {
+    : core_(core), options_(validated(options)), map_(core, options.print_period > 0), lcm_(options.lcm) {
   if (const AuthCounters* counters = lcm_.auth_counters()) core_.set_auth_counters(*counters);
   // Preallocated and touched now (resize, then clear keeps the capacity), so that the buffers are
   // resident from the start and the RSS stays flat while they fill (the soak checks it).
@@ -270,9 +270,13 @@ int StationDriver::run(const volatile std::sig_atomic_t& stop_flag) {
       rc = 1;
       break;
     }
+    // A run ended in that message (STOP, FAULT, run complete) or in the watchdog check: its zero
+    // command is out; now the map, then the status that counts it.
+    if (map_.update()) publish_status();
   }
   core_.stop(monotonic_seconds());
   publish_command();
+  map_.update();
   publish_status();
   if (options_.print_period > 0) {
     std::fprintf(stderr, "[vfo-station] stopped%s at frame %lld, t %.3f s\n", rc == 0 ? " by a signal" : "",

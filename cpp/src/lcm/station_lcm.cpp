@@ -63,6 +63,7 @@ void write_loop_status(const TrackingStatus& s, vfo_lcm::vfo_status_t& status) n
   copy(status.dv_s_est, s.skid_slip.slip.dv_s.data());
   copy(status.v_s_local_est, s.skid_slip.v_s_local.data());
   status.du2_filtered = s.skid_slip.du2_filtered;
+  status.memory_confidence = s.memory_confidence;
 }
 
 void write_auth_counters(const AuthCounters& c, vfo_lcm::vfo_status_t& status) noexcept {

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "vfo/estimation/skid_map_file.hpp"
 #include "vfo/sim/closed_loop.hpp"
 #include "vfo/util/validate.hpp"
 
@@ -84,14 +85,23 @@ class TraceRecorder final : public FrameHook {
 
 ExperimentTrace run_experiment(std::shared_ptr<const Trajectory> trajectory,
                                const ExperimentParams& params, std::uint64_t seed) {
+  const LearningParams& learning = params.loop.learning;
+  const bool save = learning.enabled && !learning.save_file.empty();
+  if (save) {
+    if (const std::string why = map_path_problem(learning.save_file); !why.empty()) {
+      throw std::invalid_argument("LearningParams.save_file '" + learning.save_file + "': " + why);
+    }
+  }
   ClosedLoopSim sim(std::move(trajectory), params, seed);
   ExperimentTrace tr;
   resize(tr, sim.frames());
   TraceRecorder recorder(tr);
   sim.run(&recorder);
   tr.counters = sim.loop().counters();
-  const LearningParams& learning = params.loop.learning;
-  if (learning.enabled && !learning.save_file.empty()) sim.loop().memory().save(learning.save_file);
+  if (save) {
+    const MapSaveResult saved = save_map_atomically(sim.loop().memory(), learning.save_file);
+    if (!saved.ok) throw std::invalid_argument("LearningParams.save_file: " + saved.error);
+  }
   return tr;
 }
 

@@ -90,6 +90,16 @@ class StationCore {
   /// a run is one period before its end; see
   /// check_watchdog()). Not trips.
   std::int64_t runs_completed() const noexcept { return runs_completed_; }
+  /// Ends of runs in which the loop tracked at least one frame: a STOP (command or stop()), a run
+  /// completed, a FAULT entered (what the skid memory learned until the fault is still valid).
+  /// The shell saves the skid map at each (StationMapKeeper): the core does no I/O.
+  std::int64_t run_ends() const noexcept { return run_ends_; }
+  /// The shell's count of skid maps written to [learning] save_file and of failed writes, shown
+  /// in the status (map_saves, map_save_failures).
+  void set_map_saves(std::int64_t saves, std::int64_t failures) noexcept {
+    status_.map_saves = saves;
+    status_.map_save_failures = failures;
+  }
 
   /// Wall-clock watchdog, called often (every few ms). Returns true while no valid frame has
   /// arrived for more than watchdog_timeout (counted from the first call at first); status()
@@ -126,6 +136,8 @@ class StationCore {
   void answer_without_loop(const PoseFrame& frame, bool stale) noexcept;
   void track(const PoseFrame& frame, double t, bool reinit) noexcept;
   void enter_fault() noexcept;
+  /// Counts a run end if the loop tracked since the last one.
+  void end_run() noexcept;
   void zero_command(std::int8_t source, std::int64_t frame_sequence, std::int64_t utime) noexcept;
   void publish_command() noexcept;
   void fill_status_from_loop() noexcept;
@@ -149,6 +161,8 @@ class StationCore {
   vfo_lcm::station_command_ack_t ack_{};
   double last_valid_tau_ = -std::numeric_limits<double>::infinity();  // [s] reference time
   std::int64_t runs_completed_ = 0;
+  std::int64_t run_ends_ = 0;
+  bool tracked_since_end_ = false;  // the loop stepped since the last run end
 };
 
 }  // namespace vfo

@@ -5,7 +5,8 @@
 /// It answers every operator command on lcm.command_ack_channel (StationCore::ack(); a command
 /// the verifier refuses too, naming why) and publishes the config text on lcm.config_channel.
 /// All decisions are StationCore's; this class only moves bytes and reads the monotonic clock
-/// (for the watchdog and the latency telemetry, never for control).
+/// (for the watchdog and the latency telemetry, never for control). With learning on and
+/// `[learning] save_file` set it writes the skid map at the end of each run (StationMapKeeper).
 
 #include <csignal>
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include "vfo/lcm/clock.hpp"
 #include "vfo/lcm/lcm_endpoint.hpp"
 #include "vfo/lcm/station_core.hpp"
+#include "vfo/lcm/station_map.hpp"
 #include "vfo_lcm/station_config_t.hpp"
 
 struct _lcm_recv_buf_t;
@@ -58,8 +60,10 @@ class StationDriver {
   StationDriver& operator=(const StationDriver&) = delete;
 
   /// Handles messages until `stop_flag` becomes non-zero (set by a signal handler), then
-  /// publishes a zero stop command and the final status, and prints "stopped" (not a trip). Returns the process exit code (1: LCM
-  /// receive error, 2: the latency report could not be written).
+  /// publishes a zero stop command, writes the skid map if the run learned (a failed write is
+  /// reported, not an error exit), publishes the final status and prints "stopped" (not a trip).
+  /// Returns the process exit code (1: LCM receive error, 2: the latency report could not be
+  /// written).
   int run(const volatile std::sig_atomic_t& stop_flag);
 
   /// Receive → command-published latencies recorded so far [s].
@@ -82,6 +86,7 @@ class StationDriver {
 
   StationCore& core_;
   StationDriverOptions options_;
+  StationMapKeeper map_;
   LcmEndpoint lcm_;
   std::vector<double> latencies_;     // reserved once
   // Kernel arrival of the frame's datagram → command published: unlike latencies_ it includes

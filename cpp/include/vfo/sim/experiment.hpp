@@ -75,9 +75,10 @@ void reset_plant_at_start(Mtv3Plant& plant, const Trajectory& trajectory,
 bool compensation_at(const ScheduleParams& schedule, double t) noexcept;
 
 /// Runs one experiment; `seed` seeds the vision sensor (overriding params.sensor.seed). With
-/// learning on and `loop.learning.save_file` set, the skid map is written there at the end.
-/// @throws std::invalid_argument on an invalid parameter (named) or a null trajectory;
-/// std::runtime_error if the map cannot be written.
+/// learning on and `loop.learning.save_file` set, the skid map is written there at the end
+/// (save_map_atomically(): a failed write leaves the previous file).
+/// @throws std::invalid_argument on an invalid parameter (named), a null trajectory, a save_file
+/// that cannot be written (checked before the run: map_path_problem()) or a failed write.
 ExperimentTrace run_experiment(std::shared_ptr<const Trajectory> trajectory,
                                const ExperimentParams& params, std::uint64_t seed);
 
