@@ -45,6 +45,7 @@ def _run(args: argparse.Namespace) -> int:
     cfg = config.load(_existing(args.config, "config file")) if args.config else config.recommended()
     out = outputs.output_of(args, replaces=PRODUCT_PATTERNS)  # before the run, not after it
     config.apply_overrides_text(cfg, "".join(_set_line(item) for item in args.set or []))
+    outputs.check_save_file(cfg, force=args.force)
     trace = experiment.run(config=cfg, seed=args.seed)
     trace.write_products(out, figures=not args.no_plots)
     if args.rerun:
@@ -192,7 +193,9 @@ def build_parser() -> argparse.ArgumentParser:
                          description="Runs one simulated experiment (the tracking loop on the simulated MTv3): the "
                          "recommended configuration (configs/recommended.toml) when no CONFIG is given, else the TOML "
                          "file (configs/paper.toml: the paper's; keys: vfo config keys, configs/README.md), with --set "
-                         "overrides; writes the trace (npz, csv), its summary and the figures.")
+                         "overrides; writes the trace (npz, csv), its summary and the figures. With learning on "
+                         "and [learning] save_file set, the skid map is written there too (an existing file only "
+                         "when it is the run's map_file, or with --force).")
     run.add_argument("config", nargs="?", default=None,
                      help="TOML file (see configs/README.md; default: the recommended configuration)")
     run.add_argument("--seed", type=int, default=None, help="vision noise seed (default: [experiment] seed)")

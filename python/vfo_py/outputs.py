@@ -10,6 +10,11 @@ Outputs are never overwritten silently:
   a run's products (:func:`vfo_py.atomic.check_replaceable`): a folder of other files is never
   deleted.
 
+The skid map a simulated run writes to ``[learning] save_file`` follows the same rule
+(:func:`check_save_file`): an existing file is replaced only when it is the run's own
+``map_file`` (a map that continues) or with ``--force``. (vfo-station, in contrast, always
+writes its save_file: keeping the robot's map is its job.)
+
 The folder's name uses the wall clock: it names the output, it is never data of a run.
 """
 
@@ -18,11 +23,11 @@ from __future__ import annotations
 import argparse
 import time
 from pathlib import Path
-from typing import Iterable
+from typing import Any, Iterable
 
 from vfo_py import atomic
 
-__all__ = ["RESULTS", "new_folder", "check_output", "add_arguments", "output_of"]
+__all__ = ["RESULTS", "new_folder", "check_output", "check_save_file", "add_arguments", "output_of"]
 
 #: The folder under which a command without ``--out`` makes its new folder.
 RESULTS = Path("results")
@@ -89,3 +94,25 @@ def output_of(args: argparse.Namespace, *, replaces: Iterable[str] | None = ()) 
     if args.out is None:
         return new_folder(args._output_stem)
     return check_output(args.out, force=args.force, replaces=replaces)
+
+
+def check_save_file(config: Any, *, force: bool = False) -> None:
+    """Whether a simulated run of ``config`` (an ExperimentConfig) may write its skid map to
+    ``[learning] save_file``: learning off, no save_file, a file that does not exist yet, the
+    run's own ``map_file`` (the map continues), or ``force``. The folder is checked by the run
+    itself, before it starts.
+
+    Raises:
+        ValueError: one line naming the file and ``--force``.
+    """
+    learning = config.experiment.loop.learning
+    if force or not (learning.enabled and learning.save_file):
+        return
+    save = Path(learning.save_file)
+    if not (save.exists() or save.is_symlink()):
+        return
+    if learning.map_file and save.resolve() == Path(learning.map_file).resolve():
+        return
+    raise ValueError(f"learning.save_file {save}: exists and is not the run's learning.map_file; give another "
+                     "save_file, or --force to replace it")
+

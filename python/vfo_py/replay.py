@@ -31,6 +31,13 @@ skid-slip, are NaN).
 
 A log of an authenticated run (``[lcm] key_file``; :mod:`vfo_py.lcm_auth`) needs its key: every
 vfo message is verified as the live programs did, and only those that verify are replayed.
+
+With the skid memory on (``[learning] enabled``) the replayed station starts from the config's
+``map_file`` as it is now; the status' ``map_hash`` says which map the live station started from,
+and a different one (the file was replaced since, e.g. by the station's own ``save_file``) makes
+the replay not exact and is named. The replay never writes the config's ``save_file`` (the
+robot's file): ``--out`` gets the replayed map as ``skid_map.txt``, byte for byte the map the
+station saved at the run's end (of the longest run, as the other products).
 """
 
 from __future__ import annotations
@@ -112,6 +119,19 @@ class ReplayResult:
     log_config: bool = False
     #: (key, log value, file value) where a --config differs from the log's config.
     config_diff: list[tuple[str, Any, Any]] = dataclasses.field(default_factory=list)
+    #: The skid memory ([learning] on): the map the live station started from (its status'
+    #: map_hash) and the one the replay loaded (0: empty; equal when both are off).
+    map_hash_recorded: int = 0
+    map_hash_replay: int = 0
+    #: The replayed station's skid memory after the run (a _core.SkidMemory; None: learning off).
+    skid_map: Any = dataclasses.field(default=None, repr=False)
+
+    @property
+    def map_matches(self) -> bool:
+        """The replay started from the map the live station started from (in every run)."""
+        if self.runs:
+            return all(r.map_matches for r in self.runs)
+        return self.map_hash_recorded == self.map_hash_replay
 
     @property
     def config_matches(self) -> bool:
@@ -120,7 +140,7 @@ class ReplayResult:
         if self.runs:
             return all(r.config_matches for r in self.runs)
         if self.log_config:
-            return not any(not is_transport_key(k) for k, _, _ in self.config_diff)
+            return not any(not (is_transport_key(k) or k in _MAP_PATH_KEYS) for k, _, _ in self.config_diff)
         return self.config_hash_recorded == self.config_hash_replay
 
     @property
@@ -130,7 +150,7 @@ class ReplayResult:
         if self.runs:
             return all(r.exact for r in self.runs)
         return (self.compared > 0 and self.mismatches == 0 and self.missing_in_replay == 0
-                and self.answer_mismatches == 0 and self.config_matches)
+                and self.answer_mismatches == 0 and self.config_matches and self.map_matches)
 
     def summary(self) -> str:
         lines = [self._summary()]
@@ -157,9 +177,22 @@ class ReplayResult:
         if not self.config_diff:
             return f"config: {self.config_source}, the same as the log's"
         keys = "; ".join(f"{k}: log {_toml_value(a)} vs file {_toml_value(b)}"
-                         + (" (transport only)" if is_transport_key(k) else "") for k, a, b in self.config_diff)
+                         + (" (transport only)" if is_transport_key(k) else
+                            f" ({_MAP_PATH_KEYS[k]})" if k in _MAP_PATH_KEYS else "") for k, a, b in self.config_diff)
         return (f"config: {self.config_source}, {'DIFFERENT from' if not self.config_matches else 'as'} the log's "
                 f"in {len(self.config_diff)} key(s): {keys}")
+
+    def _map_line(self) -> str:
+        from vfo_py import config as config_io
+
+        map_file = config_io.flat_values(self.config_text).get("learning.map_file", "") if self.config_text else ""
+        start = f"map_file '{map_file}'" if map_file else "an empty memory"
+        hashes = f"map hash recorded {self.map_hash_recorded & _U64:#018x} replay {self.map_hash_replay & _U64:#018x}"
+        if self.map_matches:
+            return f"skid memory: started from {start}, as the station did ({hashes})"
+        return (f"skid memory: started from {start}, NOT the map the station started from ({hashes}): the file "
+                "changed since the run (a save_file equal to map_file is rewritten at each run's end); replay "
+                "with --config naming a copy of the run's starting map")
 
     def _summary(self) -> str:
         lat = self.latency
@@ -171,6 +204,7 @@ class ReplayResult:
             f"watchdog (wall-clock) commands, not recomputable: {self.watchdog_commands}"
             f" (not compared; FAULT {self.watchdog_trips} time(s) in the recorded status)",
             self._config_line() + f", watchdog {self.watchdog_timeout:g} s",
+            *([self._map_line()] if self.skid_map is not None or not self.map_matches else []),
             f"station latency over {int(lat['count'])} frames: median {1e3 * lat['median']:.3f} ms, "
             f"p99 {1e3 * lat['p99']:.3f} ms, max {1e3 * lat['max']:.3f} ms",
         ])
@@ -191,6 +225,11 @@ def _percentiles(samples: list[float]) -> dict[str, float]:
 
 #: Hashes are int64 on the wire; shown as the unsigned FNV-1a value.
 _U64 = (1 << 64) - 1
+
+
+#: The skid map's paths: where the station's map came from is checked by its content (the status'
+#: map_hash, :attr:`ReplayResult.map_matches`), where it went changes nothing the station computes.
+_MAP_PATH_KEYS = {"learning.map_file": "its content compared", "learning.save_file": "not written by a replay"}
 
 
 def is_transport_key(key: str) -> bool:
@@ -495,6 +534,7 @@ def _replay_run(events: list[tuple[str, bytes]], messages: list[Any], span: tupl
     parsed, hash_ = _parsed_config(config.text)
     core = _core.StationCore.from_experiment_config(parsed, watchdog_timeout=first_status.watchdog_timeout,
                                                     autostart=bool(first_status.autostart), config_hash=hash_)
+    start_map_hash = int(_core.memory_hash(core.memory()))
     recorded: dict[tuple[int, int], tuple[float, float]] = {}
     recomputed: dict[tuple[int, int], tuple[float, float]] = {}
     frames = 0
@@ -556,6 +596,7 @@ def _replay_run(events: list[tuple[str, bytes]], messages: list[Any], span: tupl
     signals = ({name: np.array([getattr(s, name) for s in rows], dtype=float) for name in _STATUS_FIELDS} if rows
                else dict.fromkeys(_STATUS_FIELDS, _NO_ROWS))
     latencies = [s.last_latency for s in rows if s.last_latency > 0.0]
+    learning = bool(parsed.experiment.loop.learning.enabled)
     return ReplayResult(
         frames=frames,
         compared=len(common),
@@ -578,6 +619,9 @@ def _replay_run(events: list[tuple[str, bytes]], messages: list[Any], span: tupl
         config_source=config.source,
         log_config=config.log_config,
         config_diff=list(config.diff),
+        map_hash_recorded=int(first_status.map_hash),
+        map_hash_replay=start_map_hash,
+        skid_map=core.memory() if learning else None,
     )
 
 
@@ -609,6 +653,9 @@ def _combine(runs: list[ReplayResult], *, truncated: bool) -> ReplayResult:
         config_source=main_run.config_source,
         log_config=main_run.log_config,
         config_diff=main_run.config_diff,
+        map_hash_recorded=main_run.map_hash_recorded,
+        map_hash_replay=main_run.map_hash_replay,
+        skid_map=main_run.skid_map,
     )
 
 
@@ -725,7 +772,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--config", default=None,
                         help="replay this TOML instead of the config the log carries (its differing keys are named; "
                              "a difference is a mismatch, exit 1); needed for a log without a config message")
-    parser.add_argument("--out", default=None, help="write the experiment figures and table into this new folder "
+    parser.add_argument("--out", default=None, help="write the experiment figures and table (with learning on, "
+                        "the replayed skid map skid_map.txt too; never the config's save_file) into this new folder "
                         "(default: none written); an existing non-empty one is refused without --force")
     parser.add_argument("--force", action="store_true", help="replace an --out that holds a previous run's products")
     parser.add_argument("--ground", default=None, help="label of the figures (default: the config's ground)")
@@ -747,9 +795,11 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         print(f"rerun recording: {view.write_trace(to_trace(result, ground=args.ground), args.rerun)}")
     if args.out is not None and len(result.status["t"]) > 1:
-        written = to_trace(result, ground=args.ground).write_products(args.out, summary_extra=result.summary())
+        written = to_trace(result, ground=args.ground).write_products(args.out, summary_extra=result.summary(),
+                                                                      skid_map=result.skid_map)
         print(f"figures: {', '.join(str(p) for p in written['figures'].values())}; table: {written['summary']}; "
-              f"trace: {written['trace']}, {written['csv']}")
+              f"trace: {written['trace']}, {written['csv']}"
+              + (f"; skid map: {written['skid_map']}" if "skid_map" in written else ""))
     return 0 if result.exact else 1
 
 

@@ -69,7 +69,8 @@ BOOL_SIGNALS = tuple(name for name, _, _, _, boolean in _signals() if boolean)
 
 #: Names of the files a run's product folder holds (:meth:`Trace.write_products`; ``vfo paper``
 #: adds its path figure and report), as glob patterns: an existing folder of only these is replaced.
-PRODUCT_PATTERNS: tuple[str, ...] = ("trace.npz", "trace.csv", "summary.txt", "fig_*.png", "report.md")
+PRODUCT_PATTERNS: tuple[str, ...] = ("trace.npz", "trace.csv", "summary.txt", "fig_*.png", "report.md",
+                                     "skid_map.txt")
 
 #: npz key holding the metadata as a JSON string.
 META_KEY = "meta_json"
@@ -303,11 +304,14 @@ class Trace:
         return path
 
     def write_products(self, out: str | os.PathLike, *, figures: bool = True, ground: str | None = None,
-                       show_warmup: bool = False, summary_extra: str = "") -> dict[str, Any]:
+                       show_warmup: bool = False, summary_extra: str = "",
+                       skid_map: Any = None) -> dict[str, Any]:
         """Writes the products of a run into the folder ``out``: ``trace.npz`` (:meth:`to_npz`),
         ``trace.csv`` (:meth:`to_csv`), ``summary.txt`` (:meth:`summary`, then ``summary_extra``
-        if given) and, with ``figures``, the five time plots (:func:`vfo_py.plots.write_figures`,
-        titled with ``ground``: default the metadata's).
+        if given), with ``figures`` the five time plots (:func:`vfo_py.plots.write_figures`,
+        titled with ``ground``: default the metadata's) and, given a ``skid_map``
+        (:class:`vfo_py._core.SkidMemory`), its map file ``skid_map.txt`` (the format of
+        ``[learning] map_file``).
 
         The files are written into a temporary folder that then takes ``out``'s place as a whole
         (:func:`vfo_py.atomic.atomic_directory`): ``out`` holds one run's products, all or none,
@@ -316,7 +320,7 @@ class Trace:
 
         Returns:
             ``{"trace": path, "csv": path, "summary": path, "figures": {name: path}}`` (no
-            figures: an empty dict).
+            figures: an empty dict), and ``"skid_map": path`` when one was given.
 
         Raises:
             ValueError: ``out`` exists and holds other files, or is not a directory.
@@ -331,8 +335,13 @@ class Trace:
             atomic.write_text(tmp / "summary.txt", text)
             label = str(self._meta.get("ground", "")) if ground is None else ground
             drawn = plots.write_figures(self, tmp, ground=label, show_warmup=show_warmup) if figures else {}
-        return {"trace": out / "trace.npz", "csv": out / "trace.csv", "summary": out / "summary.txt",
-                "figures": {name: out / path.name for name, path in drawn.items()}}
+            if skid_map is not None:
+                skid_map.save(str(tmp / "skid_map.txt"))
+        written = {"trace": out / "trace.npz", "csv": out / "trace.csv", "summary": out / "summary.txt",
+                   "figures": {name: out / path.name for name, path in drawn.items()}}
+        if skid_map is not None:
+            written["skid_map"] = out / "skid_map.txt"
+        return written
 
     def to_pandas(self) -> "pandas.DataFrame":
         """The trace as a DataFrame: one row per frame, the columns of :meth:`columns` (booleans

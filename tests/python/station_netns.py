@@ -52,17 +52,24 @@ def _scenario_cmd_acks(out: Path) -> dict[str, Any]:
 
 
 def _scenario_end_of_run(out: Path) -> dict[str, Any]:
-    """vfo-station (autostart) and vfo-robot-sim --lockstep for exactly the config's warmup +
-    duration (out/config.toml, out/duration.txt): the vision ends with the run; then SIGINT."""
+    """vfo-station (autostart) and vfo-robot-sim --lockstep for out/duration.txt seconds of the
+    config (out/config.toml; exactly its warmup + duration: the vision ends with the run, shorter:
+    a FAULT); then SIGINT. With an out/log.txt present, lcm-logger records it all in run.lcmlog."""
     cfg = str(out / "config.toml")
+    log = out / "run.lcmlog"
+    logger = (_start([lcm_tool("lcm-logger"), "-q", "-l", URL_RX, "-f", str(log)], out / "logger.err", priority=True)
+              if (out / "log.txt").exists() else None)
     station = _start([program("vfo-station"), "--config", cfg, "--url", URL_RX], out / "station.err", priority=True)
     time.sleep(0.4)
     sim = subprocess.run([program("vfo-robot-sim"), "--config", cfg, "--url", URL, "--lockstep", "--speed", "4",
                           "--duration", (out / "duration.txt").read_text().strip(), "-q"],
                          capture_output=True, text=True, timeout=60)
-    time.sleep(0.4)  # past the 100 ms watchdog: the run is complete, not a trip
+    time.sleep(0.4)  # past the 100 ms watchdog: the run is complete (or a trip)
     station_rc = _stop(station)
-    return {"sim_rc": sim.returncode, "station_rc": station_rc,
+    if logger is not None:
+        time.sleep(0.2)
+        _stop(logger)
+    return {"sim_rc": sim.returncode, "station_rc": station_rc, "log": str(log),
             "station_err": (out / "station.err").read_text(encoding="utf-8")}
 
 
