@@ -17,7 +17,8 @@ The station publishes its whole configuration (the TOML ``vfo config dump`` writ
 ``VFO_CONFIG`` at start, on START and about once a second: the replay rebuilds the station from
 the log's own config. A ``--config`` FILE is replayed instead, and every key where it differs from
 the log's is named (``key: log value vs file value``); a difference in anything but the transport
-(``lcm.url``, ``lcm.key_file``, the channels) makes the replay not exact. A log without a config
+(``lcm.url``, ``lcm.key_file``, the channels) and the skid map's paths (compared by content, see
+below) makes the replay not exact. A log without a config
 message (a logger started more than a second late, an older station) says so and needs
 ``--config``. The station's answers to operator commands (``VFO_COMMAND_ACK``) are compared with
 the replayed station's too. The watchdog timeout and start mode are read from the log's first

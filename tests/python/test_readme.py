@@ -49,6 +49,8 @@ MAPPED: dict[str, tuple[str, ...]] = {
         ("test_replay_config.py::test_the_replay_of_a_logged_table1_run_gives_the_products_of_vfo_run",
          "test_lcm_integration.py::test_recorded_run_replays_bit_for_bit",
          "test_replay.py::test_replay_writes_the_experiment_figures_and_table"),
+    "vfo-station --config robot.toml":
+        ("test_station_map.py::test_the_station_saves_its_map_the_replay_rebuilds_it_and_a_second_run_starts_from_it",),
     "vfo replay run.lcmlog --config my.toml":
         ("test_replay_config.py::test_a_config_file_that_differs_is_named_key_by_key_and_exits_1",),
     "lcm-logplayer -e '^(VISION_POSE|VFO_COMMAND)$' run.lcmlog":

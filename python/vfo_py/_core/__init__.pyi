@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _vision
-__all__: list[str] = ['AUTH_MAX_AGE_US', 'AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ClosedLoopSim', 'ClosedLoopStep', 'ConfigKey', 'CorrectedReference', 'DflController', 'DflParams', 'ESTIMATOR_KINDS', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KanayamaController', 'KanayamaParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LearningParams', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'LtvUnicycleController', 'LtvUnicycleParams', 'Mtv3Params', 'Mtv3Plant', 'PAPER_GROUNDS', 'PI', 'PoseFilter', 'PoseFilterParams', 'RamseteController', 'RamseteParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidMemory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'SkidSlipObserverParams', 'StationCore', 'StationGuardParams', 'TRACKER_KINDS', 'TRAJECTORY_TYPES', 'TrackerOutput', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'apply_overrides', 'apply_overrides_toml', 'atan2c', 'compensation_at', 'config_hash', 'config_keys', 'config_keys_markdown', 'default_experiment_config', 'friction_factor', 'ground_preset', 'ground_preset_names', 'load_experiment_config_file', 'make_trajectory', 'paper_experiment_config', 'parse_experiment_config', 'parse_toml', 'run_experiment', 'skid_corrected_reference', 'to_toml', 'trace_signals', 'validate_config', 'wrap_angle']
+__all__: list[str] = ['AUTH_MAX_AGE_US', 'AngleUnwrapper', 'CircleParams', 'CircleTrajectory', 'ClosedLoopSim', 'ClosedLoopStep', 'ConfigKey', 'CorrectedReference', 'DflController', 'DflParams', 'ESTIMATOR_KINDS', 'ExperimentConfig', 'ExperimentParams', 'FrameCounters', 'FrameStatus', 'GroundParams', 'KalmanAxis', 'KalmanAxisParams', 'KanayamaController', 'KanayamaParams', 'KinematicPlant', 'KinematicPlantParams', 'LcmConfig', 'LearningParams', 'LemniscateParams', 'LemniscateTrajectory', 'LineParams', 'LineTrajectory', 'LtvUnicycleController', 'LtvUnicycleParams', 'Mtv3Params', 'Mtv3Plant', 'PAPER_GROUNDS', 'PI', 'PoseFilter', 'PoseFilterParams', 'RamseteController', 'RamseteParams', 'ReferenceSample', 'ScheduleParams', 'SinusoidParams', 'SinusoidTrajectory', 'SkidMemory', 'SkidSlip', 'SkidSlipEstimate', 'SkidSlipEstimator', 'SkidSlipEstimatorParams', 'SkidSlipObserverParams', 'StationCore', 'StationGuardParams', 'TRACKER_KINDS', 'TRAJECTORY_TYPES', 'TrackerOutput', 'TrackingLoop', 'TrackingLoopParams', 'TrackingStatus', 'Trajectory', 'TrajectoryConfig', 'TrueSkidSlip', 'VfoController', 'VfoOutput', 'VfoParams', 'VisionFrame', 'VisionSensor', 'VisionSensorParams', 'WheelCommand', 'WheelMapping', 'WheelParams', 'apply_overrides', 'apply_overrides_toml', 'atan2c', 'compensation_at', 'config_hash', 'config_keys', 'config_keys_markdown', 'default_experiment_config', 'friction_factor', 'ground_preset', 'ground_preset_names', 'load_experiment_config_file', 'make_trajectory', 'memory_hash', 'paper_experiment_config', 'parse_experiment_config', 'parse_toml', 'run_experiment', 'save_map_atomically', 'skid_corrected_reference', 'to_toml', 'trace_signals', 'validate_config', 'wrap_angle']
 class AngleUnwrapper:
     """
     Makes a stream of wrapped angles continuous.
@@ -1448,7 +1448,7 @@ class LearningParams:
     @property
     def save_file(self) -> str:
         """
-        skid map written at the end of a run (same format; empty: not saved)
+        skid map written atomically at each run's end (vfo-station: STOP, run complete, FAULT, signal; never by vfo replay; empty: not saved)
         """
     @save_file.setter
     def save_file(self, arg1: str) -> None:
@@ -2904,6 +2904,10 @@ class StationCore:
         """
         Bytes of one vision message -> True if a new wheel command is to be published.
         """
+    def memory(self) -> SkidMemory:
+        """
+        The loop's skid memory ([learning]; a minimal empty grid while learning is off).
+        """
     def status_bytes(self) -> bytes:
         """
         The status, encoded (vfo_lcm.vfo_status_t).
@@ -2916,6 +2920,11 @@ class StationCore:
     @property
     def config_hash(self) -> int:
         ...
+    @property
+    def run_ends(self) -> int:
+        """
+        Ends of runs that tracked (STOP, run complete, FAULT): vfo-station saves the skid map at each.
+        """
     @property
     def runs_completed(self) -> int:
         """
@@ -2975,6 +2984,10 @@ def load_experiment_config_file(path: str) -> ExperimentConfig:
     """
 def make_trajectory(config: TrajectoryConfig) -> Trajectory:
     ...
+def memory_hash(memory: SkidMemory) -> int:
+    """
+    FNV-1a 64 of the memory's content (0: empty): vfo-station's status map_hash.
+    """
 def paper_experiment_config() -> ExperimentConfig:
     """
     The paper's experiment exactly (configs/paper.toml): the recommended configuration with the paper's estimator and the law at the frame.
@@ -2990,6 +3003,10 @@ def parse_toml(text: str) -> typing.Any:
 def run_experiment(trajectory: Trajectory, params: ExperimentParams, seed: typing.SupportsInt | typing.SupportsIndex) -> dict:
     """
     Run one experiment in C++; returns a dict of numpy arrays at the vision rate.
+    """
+def save_map_atomically(memory: SkidMemory, path: str) -> None:
+    """
+    Writes the memory's map to path through a checked temporary renamed over it (vfo-station's save at a run's end). Raises ValueError (one line) on failure; path is then left as it was.
     """
 def skid_corrected_reference(reference: ReferenceSample, slip: SkidSlip) -> CorrectedReference:
     """

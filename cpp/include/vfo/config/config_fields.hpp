@@ -201,7 +201,8 @@ template <typename V> void visit(V& v, LearningParams& p) {
   v("map_file", p.map_file, "-",
     "skid map read at start (format in skid_memory.hpp; empty: start empty)");
   v("save_file", p.save_file, "-",
-    "skid map written at the end of a run (same format; empty: not saved)");
+    "skid map written atomically at each run's end (vfo-station: STOP, run complete, FAULT, signal; "
+    "never by vfo replay; empty: not saved)");
 }
 
 template <typename V> void visit(V& v, KalmanAxisParams& p) {

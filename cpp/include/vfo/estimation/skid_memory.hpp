@@ -53,6 +53,15 @@
 /// correction added to the estimated skid); corner (ix, iy) lies at centre + (i − (cells − 1)/2)·
 /// cell_size, heading bin ih at θ = ih·2π/heading_bins. Doubles are written with 17 significant
 /// digits: a loaded map continues bit for bit.
+///
+/// Who writes it (`save_file`; save() itself writes in place, the shells go through
+/// save_map_atomically() in skid_map_file.hpp: a checked temporary renamed over the file):
+/// vfo-station at the end of each run that tracked — a STOP, a completed run, a signal, and a
+/// FAULT too, since what was learned up to the fault is as valid as any pass (the memory learns
+/// only from accepted frames, and a place that later proves wrong is distrusted and relearned);
+/// START after a STOP keeps the memory (TrackingLoop::reset), so a second run in the same process
+/// continues it. vfo run writes it at its end; vfo replay writes the replayed map into its --out
+/// (skid_map.txt), never to save_file.
 
 #include <string>
 #include <vector>
@@ -97,7 +106,7 @@ struct LearningParams {
   double max_correction = 0.3;    ///< largest |correction| per axis [m/s]
   /// Map read at construction (empty: start empty); its grid replaces the one above.
   std::string map_file;
-  /// Map written by the shells at the end of a run (empty: not saved).
+  /// Map written by the shells at the end of each run (empty: not saved; see "Who writes it").
   std::string save_file;
 };
 
