@@ -21,16 +21,12 @@
 namespace vfo {
 namespace {
 
-LearningParams on() {
-  LearningParams p;
-  p.enabled = true;
-  p.extent = 1.0;
-  return p;
-}
-
-// A memory that learned along a line, `laps` times, the last pass still under way.
+// A memory of 1 m × 1 m that learned along a line, `laps` times, the last pass still under way.
 SkidMemory learned(int laps, double value = 0.02) {
-  SkidMemory m(on(), 0.0, 0.0);
+  LearningParams small;
+  small.enabled = true;
+  small.extent = 1.0;
+  SkidMemory m(small, 0.0, 0.0);
   double odometer = 0.0;
   for (int lap = 0; lap < laps; ++lap) {
     for (int k = 0; k < 60; ++k) {
@@ -157,14 +153,14 @@ TEST(SkidMapFile, HashIsTheContentsAndSurvivesTheFile) {
   const SkidMemory m = learned(2);
   const std::string path = ::testing::TempDir() + "skid_map_hash.txt";
   ASSERT_TRUE(save_map_atomically(m, path).ok);
-  LearningParams p = on();
+  LearningParams p = m.params();
   p.map_file = path;
   const SkidMemory loaded(p, 0.0, 0.0);
   EXPECT_NE(memory_hash(m), 0);
   EXPECT_EQ(memory_hash(loaded), memory_hash(m));
   EXPECT_NE(memory_hash(learned(2, 0.021)), memory_hash(m));  // another value
   EXPECT_NE(memory_hash(learned(3)), memory_hash(m));         // another weight
-  EXPECT_EQ(memory_hash(SkidMemory(on(), 0.0, 0.0)), 0);      // nothing learned
+  EXPECT_EQ(memory_hash(learned(0)), 0);                      // nothing learned
   std::remove(path.c_str());
 }
 

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -14,8 +15,10 @@
 #include <string>
 
 #include "lcm_fixtures.hpp"
+#include "vfo/lcm/clock.hpp"
 #include "vfo/estimation/skid_map_file.hpp"
 #include "vfo/lcm/station_core.hpp"
+#include "vfo/lcm/station_driver.hpp"
 #include "vfo/lcm/station_map.hpp"
 
 namespace vfo {
@@ -40,9 +43,9 @@ void command(StationCore& core, std::int8_t which) {
   core.handle_command(cmd, 0.0);
 }
 
-// Frames first..last-1 of the robot on the circle, received at 0 (no frame-age check).
-void drive(StationCore& core, int first, int last) {
-  for (int k = first; k < last; ++k) core.handle_frame(test::circle_frame(k), 0.0);
+// Frames first..last-1 of the robot on the circle, received at `now` [s] (monotonic clock).
+void drive(StationCore& core, int first, int last, double now = 0.0) {
+  for (int k = first; k < last; ++k) core.handle_frame(test::circle_frame(k), now);
 }
 
 std::string read(const std::string& path) {
@@ -167,6 +170,32 @@ TEST(StationMap, AFailedWriteIsOneLineAndCountedNeverAnError) {
   EXPECT_EQ(core.status().map_save_failures, 1);
   std::remove(path.c_str());
   ::rmdir(dir.c_str());
+}
+
+// The signal path: the driver's run() ends (its stop flag set), stops the core and writes the map
+// before the final status, which counts it.
+TEST(StationMap, TheDriverWritesTheMapWhenASignalEndsTheRun) {
+  const std::string path = ::testing::TempDir() + "station_map_driver.txt";
+  std::remove(path.c_str());
+  StationCore core(circle(), learning_loop(path));
+  StationDriverOptions options;
+  options.lcm.url = "memq://";
+  options.print_period = 0.0;
+  StationDriver driver(core, options);
+  drive(core, 0, 2 * kLap, monotonic_seconds());  // as the driver's vision callback hands them over
+  const volatile std::sig_atomic_t stop = 1;
+  EXPECT_EQ(driver.run(stop), 0);
+  EXPECT_EQ(core.run_ends(), 1);  // the shutdown's stop (or a trip, on a machine stalled 0.1 s)
+  const std::string reference = ::testing::TempDir() + "station_map_driver_reference.txt";
+  core.loop().memory().save(reference);
+  EXPECT_EQ(read(path), read(reference));
+  EXPECT_GT(read(path).size(), 1000u);
+  EXPECT_EQ(core.status().map_saves, 1);
+  // A save_file whose folder is missing stops the driver at construction, naming the key.
+  StationCore bad(circle(), learning_loop(::testing::TempDir() + "no_such_folder_for_driver_maps/map.txt"));
+  EXPECT_THROW(StationDriver(bad, options), std::invalid_argument);
+  std::remove(path.c_str());
+  std::remove(reference.c_str());
 }
 
 TEST(StationMap, AnUnwritableSaveFileIsRefusedAtStartAndLearningOffKeepsNothing) {
