@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 import vfo_lcm
-from vfo_py import _core, cli, replay
+from vfo_py import _core, cli, experiment, replay
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
@@ -62,6 +62,11 @@ def test_the_station_saves_its_map_the_replay_rebuilds_it_and_a_second_run_start
     assert os.listdir(robot) == ["skid_map.txt"]  # no temporary left
     last = _statuses(Path(res["log"]))[-1]
     assert (last.map_saves, last.map_save_failures, last.map_hash) == (1, 0, 0)
+    # Over LCM the station's loop is vfo run's bit for bit: the simulation of the same config learns
+    # the same map, byte for byte.
+    sim_map = tmp_path / "sim_map.txt"
+    experiment.run(config=tmp_path / "run1" / "config.toml", overrides={"learning.save_file": str(sim_map)})
+    assert sim_map.read_bytes() == text
 
     # The replay: the same commands, the same map in its --out, the robot's file untouched.
     stamp = saved.stat().st_mtime_ns
