@@ -6,7 +6,7 @@ Steady-state RMS ON = RMS ‖e*‖ over the ON frames 2 s after each switch (vfo
 ratio_on_off = RMS ON / RMS OFF over the whole Table 1 intervals. "no worse" compares both figures
 with learning to without (a difference below 0.5 % counts as equal).
 
-    PYTHONPATH=python python tools/learning_study.py [--seeds 1 2] [--set learning.settle=0]
+    python tools/learning_study.py [--seeds 1 2] [--set learning.settle=0] [--case uniform]
 
 The robot rows change the plant and the controller's model alike (robot.* is the default of
 wheels.*): a robot of another mass / wheel / track the station is configured for.
@@ -77,12 +77,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", type=int, nargs="+", default=[1], help="vision seeds (default: 1)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="a config key for every run, e.g. learning.settle=0")
+    parser.add_argument("--case", action="append", default=[], metavar="TEXT",
+                        help="only the cases whose name contains TEXT (repeatable; default: all)")
     args = parser.parse_args(argv)
     common = _parse_set(args.set)
+    cases = [c for c in CASES if not args.case or any(text in c[0] for text in args.case)]
+    if not cases:
+        print(f"learning_study: no case matches {args.case}; the cases: " + ", ".join(c[0] for c in CASES),
+              file=sys.stderr)
+        return 2
     print("| case | seed | steady RMS ON off → on [mm] | ratio_on_off off → on | learning no worse |")
     print("|---|---|---|---|---|")
     worse = 0
-    for name, ground, overrides in CASES:
+    for name, ground, overrides in cases:
         for seed in args.seeds:
             ov = {**overrides, **common}
             off = figures(ground, ov, False, seed)

@@ -76,11 +76,12 @@ def test_the_station_saves_its_map_the_replay_rebuilds_it_and_a_second_run_start
     assert saved.read_bytes() == text and saved.stat().st_mtime_ns == stamp
     assert os.listdir(robot) == ["skid_map.txt"]
 
-    # Run 2 from that map, into the same file; the robot stops after 1 s of the 3 s run: a FAULT,
-    # and what was learned until then is saved.
+    # Run 2 from that map, into the same file; the robot stops after 2 s of the 3 s run: a FAULT,
+    # and what was learned until then is saved (learning starts learning.settle after the switch
+    # ON and a Q-window later).
     start = tmp_path / "start_map.txt"
     shutil.copyfile(saved, start)
-    res2 = _station_run(tmp_path / "run2", BASE + f'map_file = "{saved}"\nsave_file = "{saved}"\n', "1")
+    res2 = _station_run(tmp_path / "run2", BASE + f'map_file = "{saved}"\nsave_file = "{saved}"\n', "2")
     err2 = res2["station_err"]
     assert "FAULT (trip 1)" in err2 and err2.count("skid map saved to") == 1, err2
     statuses = _statuses(Path(res2["log"]))
