@@ -1368,7 +1368,7 @@ class LearningParams:
     @property
     def forgetting(self) -> float:
         """
-        leak of the learned correction towards zero at each update of a place; plausible range [0.0, 0.999] (in [0, 1) (the memory's own check))
+        leak of the learned correction towards zero at each update of a place (ILC's Q < 1: bounds the learning noise); plausible range [0.0, 0.999] (in [0, 1) (the memory's own check))
         """
     @forgetting.setter
     def forgetting(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:

@@ -176,7 +176,7 @@ template <typename V> void visit(V& v, LearningParams& p) {
     closed(0.0, 10.0, "in [0, 10] (the memory's own check)"));
   v("q_length", p.q_length, "m", "ILC Q-filter: path length over which the missed skid is averaged before it is learned",
     closed(0.0, 10.0, "≥ 0 (the memory's own check)"));
-  v("forgetting", p.forgetting, "-", "leak of the learned correction towards zero at each update of a place",
+  v("forgetting", p.forgetting, "-", "leak of the learned correction towards zero at each update of a place (ILC's Q < 1: bounds the learning noise)",
     closed(0.0, 0.999, "in [0, 1) (the memory's own check)"));
   v("smoothing_window", p.smoothing_window, "s",
     "window over which the skid really had is measured after the fact (where the wheels slide)",

@@ -25,7 +25,12 @@
 ///    grows over the laps (measured here: with a 0.1 m window C diverged to 24 mm; 0.5 m: stable
 ///    and 35 % better). Q is spatial: the miss is averaged along the path over `q_length` before it
 ///    is learned, then spread on the grid's trilinear kernel; forgetting (a leak `forgetting` and
-///    the weight cap `memory_passes`) keeps Q < 1, so the map cannot drift;
+///    the weight cap `memory_passes`) keeps Q < 1, so the map cannot drift. The leak must be a
+///    real one: what the loop's error does not show (learning noise along directions the error
+///    cannot see) is otherwise a random walk held only by the leak — with 0.01 a pass, 300 s on B
+///    (150 laps) took the map's RMS from 0.012 to 0.032 m/s and the error from 2.05 to 3.86 mm,
+///    above the 3.26 mm without learning; with 0.2 it stays at 2.1–2.2 mm (C 6.5–6.9 mm) and a
+///    learned value keeps γ/(γ + leak) ≈ 78 % of the miss (SkidLearning.LongRunDoesNotDrift);
 ///  - what a pass teaches is held apart (`pass_gap`) and used from the next pass on, as u_{k+1}
 ///    is built from u_k (otherwise the frames of one pass compound the same miss);
 ///  - no learning where the wheels slide: where the skid measured after the fact exceeds
@@ -88,8 +93,9 @@ struct LearningParams {
   /// ILC Q-filter: length of path over which the missed skid is averaged before it is learned [m]
   /// (a low-pass at ≈ 2 m⁻¹: well above a patch, what the loop can follow at ≈ 1 m/s).
   double q_length = 0.5;
-  /// Leak of the learned correction towards zero at each update of a place, ∈ [0, 1) [-].
-  double forgetting = 0.01;
+  /// Leak of the learned correction towards zero at each update of a place, ∈ [0, 1) [-]: ILC's
+  /// Q < 1, what bounds the learning noise the loop's error cannot see (see above).
+  double forgetting = 0.2;
   /// Window over which the skid the robot really had is measured after the fact (displacement
   /// minus commanded) to tell where the wheels slide [s].
   double smoothing_window = 0.05;
