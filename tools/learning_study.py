@@ -4,7 +4,8 @@ run of the recommended configuration with learning off and on, per case, as a ma
 
 Steady-state RMS ON = RMS ‖e*‖ over the ON frames 2 s after each switch (vfo_py.learning_report);
 ratio_on_off = RMS ON / RMS OFF over the whole Table 1 intervals. "no worse" compares both figures
-with learning to without (a difference below 0.5 % counts as equal).
+with learning to without (a difference below 0.5 % counts as equal); a case where the robot leaves the
+path with and without learning (steady-state RMS > metrics.LOST_RMS) is "lost either way", not compared.
 
     python tools/learning_study.py [--seeds 1 2] [--set learning.settle=0] [--case uniform]
 
@@ -18,7 +19,7 @@ import argparse
 import sys
 from typing import Any
 
-from vfo_py import experiment, learning_report
+from vfo_py import experiment, learning_report, metrics
 
 # (name, ground preset, overrides): every row runs with learning off and on.
 CASES: list[tuple[str, str, dict[str, Any]]] = [
@@ -88,18 +89,24 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     print("| case | seed | steady RMS ON off → on [mm] | ratio_on_off off → on | learning no worse |")
     print("|---|---|---|---|---|")
-    worse = 0
+    worse = lost = 0
     for name, ground, overrides in cases:
         for seed in args.seeds:
             ov = {**overrides, **common}
             off = figures(ground, ov, False, seed)
             on = figures(ground, ov, True, seed)
             ok = (on["steady_on"] <= 1.005 * off["steady_on"]) and (on["ratio_on_off"] <= 1.005 * off["ratio_on_off"])
-            worse += not ok
+            # A robot off the path with and without learning (metrics.LOST_RMS) is not compared: the
+            # ratio of two lost runs is chaotic (README, the estimator study).
+            both_lost = min(off["steady_on"], on["steady_on"]) > metrics.LOST_RMS
+            verdict = "lost either way" if both_lost else "yes" if ok else "**no**"
+            worse += verdict == "**no**"
+            lost += both_lost
             print(f"| {name} | {seed} | {1e3 * off['steady_on']:.2f} → {1e3 * on['steady_on']:.2f} | "
-                  f"{off['ratio_on_off']:.3f} → {on['ratio_on_off']:.3f} | {'yes' if ok else '**no**'} |",
-                  flush=True)
-    print(f"\n{worse} row(s) where learning is worse than off" if worse else "\nlearning no worse in every row")
+                  f"{off['ratio_on_off']:.3f} → {on['ratio_on_off']:.3f} | {verdict} |", flush=True)
+    tail = f" ({lost} lost either way)" if lost else ""
+    print(f"\n{worse} row(s) where learning is worse than off{tail}" if worse
+          else f"\nlearning no worse in every row{tail}")
     return 0
 
 

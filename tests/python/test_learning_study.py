@@ -41,3 +41,12 @@ def test_an_unknown_case_is_one_line_and_exit_2(capsys):
     assert learning_study.main(["--case", "no such floor"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "C uniform" in err
+
+
+def test_a_robot_off_the_path_either_way_is_not_compared():
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        learning_study.main(["--case", "C field seed 1"])
+    row = next(line for line in out.getvalue().splitlines() if line.startswith("| C field seed 1"))
+    steady = [float(x) for x in re.findall(r"\d+\.\d+", row.split("|", 3)[3])][:2]
+    assert min(steady) > 1e3 * metrics.LOST_RMS and row.rstrip().endswith("| lost either way |")
