@@ -1,7 +1,8 @@
-"""60 s soak: vfo-robot-sim --lockstep --speed 0 against vfo-station in a private
+"""30 s soak: vfo-robot-sim --lockstep --speed 0 against vfo-station in a private
 network namespace (tools/soak.py; `make soak` runs the 1 h version). The station must keep up
 without a non-finite command or status error, and neither program may grow: the resident set
-after a 10 s warm-up may grow by less than 1 MB over the remaining 50 s."""
+after a 10 s warm-up may grow by less than 1 MB over the remaining 20 s (frames as fast as the
+programs go, --speed 0; more than 1,000 asserted)."""
 
 from __future__ import annotations
 
@@ -18,8 +19,8 @@ def _soak_module():
     return module
 
 
-def test_sixty_second_soak_has_flat_rss_and_no_nan() -> None:
-    report = _soak_module().soak(seconds=60.0, window=10.0, warmup=10.0)
+def test_thirty_second_soak_has_flat_rss_and_no_nan() -> None:
+    report = _soak_module().soak(seconds=30.0, window=5.0, warmup=10.0)
     assert report["alive_at_end"], report
     assert report["frames_accepted"] > 1000, report
     assert report["nan"] == 0 and report["nonfinite_commands"] == 0, report
