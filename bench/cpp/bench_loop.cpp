@@ -19,8 +19,8 @@ void BM_TrackingLoop_step(benchmark::State& state) {
 
 BENCHMARK(BM_TrackingLoop_step);
 
-// The same step with the skid memory learning and feeding ([learning] enabled, its defaults):
-// the target is at most 1.3 times BM_TrackingLoop_step.
+// The same step with the skid memory learning and feeding ([learning] enabled, its defaults) on
+// the paper's estimator (the target is set on the recommended pair below).
 void BM_TrackingLoop_step_learning(benchmark::State& state) {
   static const std::vector<char> comp = paper_compensation();
   TrackingLoopParams params = paper_config().experiment.loop;

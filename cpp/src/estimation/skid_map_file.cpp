@@ -26,6 +26,12 @@ std::string temporary_beside(const std::string& path) {
 
 std::string errno_text() { return std::strerror(errno); }
 
+// The folder holding `path` ("." for a bare name, "/" at the root).
+std::string folder_of(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
 // Empty when `written` holds exactly `memory` (grid, every corner's W and S/W bit for bit).
 std::string differs(const SkidMemory& memory, const SkidMemory& written) {
   if (written.cells() != memory.cells() || written.heading_bins() != memory.heading_bins() ||
@@ -80,8 +86,7 @@ std::string write_checked(const SkidMemory& memory, const std::string& tmp) {
 
 std::string map_path_problem(const std::string& path) {
   if (path.empty()) return "no file name";
-  const std::size_t slash = path.rfind('/');
-  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const std::string folder = folder_of(path);
   struct stat st {};
   if (::stat(folder.c_str(), &st) != 0) return "its folder '" + folder + "' does not exist";
   if (!S_ISDIR(st.st_mode)) return "'" + folder + "' is not a folder";
@@ -108,9 +113,7 @@ MapSaveResult save_map_atomically(const SkidMemory& memory, const std::string& p
       return result;
     }
     // The rename itself reaches the disk with the folder (best effort: some file systems refuse).
-    const std::size_t slash = path.rfind('/');
-    const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const int dir = ::open(folder_of(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dir >= 0) {
       ::fsync(dir);
       ::close(dir);
