@@ -123,25 +123,43 @@ public class SpyChart {
         final String ch = channel, fd = field;
 
         // The channel list: wait for the channel's row, then double-click it (lcm-spy opens its viewer).
+        // The table is sorted by channel name and gains a row whenever a new channel first speaks, so a
+        // row can move between reading its place and the click landing: the click is repeated at the
+        // row's new place until the channel's own viewer is showing.
         JFrame spy = waitFor("the lcm-spy window", 20, () -> frame(f -> f.getTitle().startsWith("LCM Spy")));
         onEdt(() -> { spy.setBounds(0, 0, 860, 300); return null; });
         JTable table = (JTable) waitFor("the channel table", 5, () -> find(spy.getContentPane(), c -> c instanceof JTable));
-        Point row = waitFor("a message on " + ch, 20, () -> {
-            for (int r = 0; r < table.getRowCount(); r++)
-                if (ch.equals(table.getValueAt(r, 0)) && !"".equals(String.valueOf(table.getValueAt(r, 1)))) {
-                    Rectangle cell = table.getCellRect(r, 0, true);
-                    Point p = table.getLocationOnScreen();
-                    return new Point(p.x + cell.x + cell.width / 2, p.y + cell.y + cell.height / 2);
-                }
-            return null;
-        });
-        click(robot, row, 2);
-
-        // The viewer: find the field's sparkline, bring it into view, click it (lcm-spy opens a chart).
-        JFrame viewer = waitFor("the viewer of " + ch, 10, () -> frame(f -> f.getTitle().equals(ch)));
-        onEdt(() -> { viewer.setBounds(0, 310, 860, 690); return null; });
+        JFrame viewer = null;
+        for (int attempt = 1; viewer == null; attempt++) {
+            Point row = waitFor("a message on " + ch, 20, () -> {
+                for (int r = 0; r < table.getRowCount(); r++)
+                    if (ch.equals(table.getValueAt(r, 0)) && !"".equals(String.valueOf(table.getValueAt(r, 1)))) {
+                        Rectangle cell = table.getCellRect(r, 0, true);
+                        Point p = table.getLocationOnScreen();
+                        return new Point(p.x + cell.x + cell.width / 2, p.y + cell.y + cell.height / 2);
+                    }
+                return null;
+            });
+            click(robot, row, 2);
+            long end = System.nanoTime() + 3_000_000_000L;
+            while (viewer == null && System.nanoTime() < end) {
+                viewer = onEdt(() -> frame(f -> f.getTitle().equals(ch)));
+                if (viewer == null) Thread.sleep(100);
+            }
+            if (viewer == null && attempt == 5) fail(3, "the viewer of " + ch + " after " + attempt + " double-clicks");
+            if (viewer == null) {  // a click that landed on another row opened that channel's viewer: close it
+                System.out.println("no viewer of " + ch + " after double-click " + attempt + ": again");
+                onEdt(() -> {
+                    for (Frame f : Frame.getFrames())
+                        if (f != spy && f.isShowing()) f.dispose();
+                    return null;
+                });
+            }
+        }
+        final JFrame shownViewer = viewer;
+        onEdt(() -> { shownViewer.setBounds(0, 310, 860, 690); return null; });
         JComponent panel = (JComponent) waitFor("the message panel", 5,
-                () -> find(viewer.getContentPane(), c -> c.getClass().getName().equals("lcm.spy.ObjectPanel")));
+                () -> find(shownViewer.getContentPane(), c -> c.getClass().getName().equals("lcm.spy.ObjectPanel")));
         Point spark = waitFor("the sparkline of " + fd, 10, () -> {
             for (Object section : (List<?>) field(panel, "sections")) {
                 Object data = ((Map<?, ?>) field(section, "sparklines")).get(fd);
