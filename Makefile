@@ -7,13 +7,20 @@ PIP := $(VENV)/bin/pip
 # Xvfb for the test that opens a chart (tests/python/test_spy.py, make spy-screenshot).
 SPY_PACKAGES := openjdk-17-jre libjchart2d-java libjide-oss-java libxmlgraphics-commons-java xvfb
 APT_PACKAGES := build-essential cmake pkg-config libeigen3-dev libgtest-dev libgmock-dev \
-                libglib2.0-dev libsodium-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev iproute2 python3-venv clang \
+                libglib2.0-dev libsodium-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev iproute2 python3-venv clang ccache \
                 openjdk-17-jdk-headless libopencv-dev libapriltag-dev $(SPY_PACKAGES)
 # make screenshot only: a virtual X server and Mesa's software Vulkan (lavapipe) for the Rerun viewer.
 SCREENSHOT_PACKAGES := xvfb xauth mesa-vulkan-drivers
 CPP_BUILD := build/cpp
 SAN_BUILD := build/sanitize
 FUZZ_BUILD := build/fuzz
+# ccache: the wheel (make install) compiles the library and programs make cpp has compiled, with the
+# same flags; their objects come from this cache (kept inside the checkout) instead of a second compile.
+export CCACHE_DIR := $(CURDIR)/build/ccache
+export CMAKE_CXX_COMPILER_LAUNCHER := ccache
+export CMAKE_C_COMPILER_LAUNCHER := ccache
+# pytest's workers: most of the suite waits on real-time runs (LCM, 64 Hz), two at once halve its wall time.
+PYTEST_WORKERS ?= 2
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: all deps venv install cpp cpp-test py-test test demo bench clean sanitize fuzz fuzz-build fuzz-smoke soak screenshot \
@@ -52,7 +59,7 @@ cpp-test: cpp
 	cd $(CPP_BUILD) && PATH=$(CURDIR)/$(VENV)/bin:$$PATH ctest --output-on-failure -j2
 
 py-test: install
-	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) -m pytest -q
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(PY) -m pytest -q -n $(PYTEST_WORKERS)
 
 # make sanitize is not part of it (its build alone takes ~6.5 CPU-minutes, 8–10 min wall on 2 cores,
 # more than this suite's budget); CI (.ci/run) runs it after make test.

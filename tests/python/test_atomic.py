@@ -158,22 +158,28 @@ def test_a_stop_signal_at_any_moment_of_vfo_run_leaves_its_folder_one_runs_or_no
     for k, sig in enumerate(stops):
         fresh = k < 2
         out = tmp_path / ("fresh" if fresh else "reference")  # D absent, then D of an earlier run
-        if fresh and out.exists():
-            shutil.rmtree(out)
-        proc, _ = _start_run(config, out, seed=k + 1)
-        time.sleep(rng.uniform(0.0, 0.9 * span))
-        proc.send_signal(sig)
-        _, err = proc.communicate(timeout=120)
-        assert "Traceback" not in err, (sig.name, err)
-        if proc.returncode != 0:
-            interrupted += 1
-            assert proc.returncode == 128 + sig, (sig.name, proc.returncode, err)
-            assert err == f"vfo: interrupted by {sig.name}, nothing more written\n", err
-        leftovers = [str(p) for p in tmp_path.rglob("*.tmp")]
-        assert leftovers == [], (sig.name, leftovers)
-        if fresh and proc.returncode != 0 and not out.exists():
-            continue  # stopped before the folder took its place: none
-        _one_runs_products(out, names, scratch)
+        share = rng.uniform(0.0, 0.9)
+        for attempt in range(4):  # a run that ended before its signal: again, the signal sooner
+            if fresh and out.exists():
+                shutil.rmtree(out)
+            proc, ready = _start_run(config, out, seed=10 * k + attempt + 1)
+            time.sleep(share * span)
+            proc.send_signal(sig)
+            _, err = proc.communicate(timeout=120)
+            assert "Traceback" not in err, (sig.name, err)
+            if proc.returncode != 0:
+                interrupted += 1
+                assert proc.returncode == 128 + sig, (sig.name, proc.returncode, err)
+                assert err == f"vfo: interrupted by {sig.name}, nothing more written\n", err
+            else:  # this machine runs faster than the reference run showed
+                span = min(span, time.monotonic() - ready)
+                share *= 0.5
+            leftovers = [str(p) for p in tmp_path.rglob("*.tmp")]
+            assert leftovers == [], (sig.name, leftovers)
+            if not (fresh and proc.returncode != 0 and not out.exists()):  # else: stopped before the folder took its place
+                _one_runs_products(out, names, scratch)
+            if proc.returncode != 0:
+                break
     assert interrupted >= 3, "the signals arrived after most runs had finished: the test checked little"
 
 
