@@ -19,6 +19,10 @@ FUZZ_BUILD := build/fuzz
 export CCACHE_DIR := $(CURDIR)/build/ccache
 export CMAKE_CXX_COMPILER_LAUNCHER := ccache
 export CMAKE_C_COMPILER_LAUNCHER := ccache
+# One compiler name for both builds (ccache tells /usr/bin/c++ and /usr/bin/g++ apart; CMake and
+# scikit-build-core would pick one each). make fuzz-build names clang itself.
+export CXX := g++
+export CC := gcc
 # pytest's workers: most of the suite waits on real-time runs (LCM, 64 Hz), two at once halve its wall time.
 PYTEST_WORKERS ?= 2
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
