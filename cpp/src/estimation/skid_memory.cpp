@@ -55,13 +55,20 @@ SkidMemory::SkidMemory(const LearningParams& params, double centre_x, double cen
   if (!params.map_file.empty()) load(params.map_file);
 }
 
-void SkidMemory::resize_grid(double cx, double cy, double cell, int n, int nh) {
+void SkidMemory::set_grid(double cx, double cy, double cell, int n, int nh) noexcept {
   cx_ = cx;
   cy_ = cy;
   cell_ = cell;
   inv_cell_ = 1.0 / cell;
   n_ = n;
   nh_ = nh;
+  bins_per_radian_ = nh / kTwoPi;
+  inv_bins_ = 1.0 / nh;
+  inv_confident_ = 1.0 / params_.confident_passes;
+}
+
+void SkidMemory::resize_grid(double cx, double cy, double cell, int n, int nh) {
+  set_grid(cx, cy, cell, n, nh);
   cells_.assign(static_cast<std::size_t>(n) * n * nh, Cell{});
 }
 
@@ -77,13 +84,13 @@ bool SkidMemory::locate(const Eigen::Vector3d& pose, Place& c) const noexcept {
   const double fy = (pose[2] - cy_) * inv_cell_ + half;
   if (!(fx >= 0.0 && fy >= 0.0 && fx < n_ - 1 && fy < n_ - 1)) return false;
   // The heading in bins, wrapped to [0, bins) (a rounding to exactly `bins` wraps to bin 0 below).
-  double fh = pose[0] * (nh_ / kTwoPi);
-  fh -= nh_ * std::floor(fh / nh_);
+  double fh = pose[0] * bins_per_radian_;
+  fh -= nh_ * std::floor(fh * inv_bins_);
   const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
   int ih0 = static_cast<int>(fh);
   const double ax = fx - ix, ay = fy - iy, ah = fh - ih0;
-  ih0 %= nh_;
-  const int ih1 = (ih0 + 1) % nh_;
+  if (ih0 >= nh_) ih0 -= nh_;  // fh rounded to exactly nh_
+  const int ih1 = ih0 + 1 == nh_ ? 0 : ih0 + 1;
   c.ax = ax;
   c.ay = ay;
   c.ah = ah;
@@ -199,12 +206,13 @@ SkidMemorySample SkidMemory::query(const Place& c, double odometer, const Eigen:
     s1 += c.weight[k] * cs1;
   }
   if (!(w > 1e-9)) return out;
-  out.value = Eigen::Vector2d(s0 / w, s1 / w);
-  out.confidence = params_.max_share * std::min(1.0, w / params_.confident_passes);
+  const double inv_w = 1.0 / w;
+  out.value = Eigen::Vector2d(s0 * inv_w, s1 * inv_w);
+  out.confidence = params_.max_share * std::min(1.0, w * inv_confident_);
   if (motion == nullptr) return out;
   // d/dt of the trilinear weights along the motion: ∂w_k/∂a = ±(product of the other two factors),
   // a = x/cell, y/cell, θ·bins/2π.
-  const double rx = (*motion)[1] / cell_, ry = (*motion)[2] / cell_, rh = (*motion)[0] * nh_ / kTwoPi;
+  const double rx = (*motion)[1] * inv_cell_, ry = (*motion)[2] * inv_cell_, rh = (*motion)[0] * bins_per_radian_;
   double dw = 0.0, ds0 = 0.0, ds1 = 0.0;
   int k = 0;
   for (int dh = 0; dh < 2; ++dh) {
@@ -221,8 +229,8 @@ SkidMemorySample SkidMemory::query(const Place& c, double odometer, const Eigen:
       }
     }
   }
-  out.value_rate = Eigen::Vector2d((ds0 - out.value[0] * dw) / w, (ds1 - out.value[1] * dw) / w);
-  out.confidence_rate = w < params_.confident_passes ? params_.max_share * dw / params_.confident_passes : 0.0;
+  out.value_rate = Eigen::Vector2d((ds0 - out.value[0] * dw) * inv_w, (ds1 - out.value[1] * dw) * inv_w);
+  out.confidence_rate = w < params_.confident_passes ? params_.max_share * dw * inv_confident_ : 0.0;
   return out;
 }
 
@@ -318,12 +326,7 @@ void SkidMemory::load(const std::string& path) {
     cells[(static_cast<std::size_t>(ih) * n + iy) * n + ix] = c;
   }
   if (!grid) throw bad(line_no, header ? "no 'grid' line" : "empty file");
-  cx_ = cx;
-  cy_ = cy;
-  cell_ = cell;
-  inv_cell_ = 1.0 / cell;
-  n_ = n;
-  nh_ = nh;
+  set_grid(cx, cy, cell, n, nh);
   cells_ = std::move(cells);
 }
 

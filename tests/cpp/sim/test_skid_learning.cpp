@@ -68,8 +68,8 @@ ExperimentTrace run(const ExperimentConfig& c, std::uint64_t seed = 1) {
 
 // Measured (vision seed 1, Table 1 schedule, learning from the start of the warm-up; the memory
 // learns while compensating, from `settle` = 0.5 s after each switch ON): steady-state RMS ON
-// without / with learning A 2.93 / 1.85 mm, B 3.29 / 2.28 mm, C 10.23 / 7.05 mm; ON/OFF A 0.211 /
-// 0.158, B 0.189 / 0.159, C 0.285 / 0.222 (leak 0.2; C was 6.68 mm before places that disagree
+// without / with learning A 2.93 / 1.84 mm, B 3.29 / 2.28 mm, C 10.23 / 7.03 mm; ON/OFF A 0.211 /
+// 0.158, B 0.189 / 0.158, C 0.285 / 0.221 (leak 0.2; C was 6.68 mm before places that disagree
 // lost their weight: the price of the safety below; 7.19 mm before `settle`).
 TEST(SkidLearning, MemoryHelpsOnThePaperGrounds) {
   for (const char* g : {"A", "B", "C"}) {

@@ -212,6 +212,7 @@ class SkidMemory {
   bool earlier_pass(const Cell& cell, double odometer) const noexcept {
     return cell.wp > 0.0 && (cell.epoch != epoch_ || !(odometer - cell.mark <= params_.pass_gap));
   }
+  void set_grid(double cx, double cy, double cell, int n, int nh) noexcept;  // and the constants below
   void resize_grid(double cx, double cy, double cell, int n, int nh);
   const Cell& cell(int ix, int iy, int ih) const { return cells_[(static_cast<std::size_t>(ih) * n_ + iy) * n_ + ix]; }
 
@@ -219,6 +220,7 @@ class SkidMemory {
   double cx_ = 0.0, cy_ = 0.0;  // grid centre [m]
   double cell_ = 0.05;          // [m]
   double inv_cell_ = 20.0;      // 1 / cell_ [1/m]
+  double bins_per_radian_ = 0.0, inv_bins_ = 1.0, inv_confident_ = 1.0;  // nh_ / 2π, 1 / nh_, 1 / confident_passes
   int n_ = 0;                   // corners per side
   int nh_ = 1;                  // heading bins
   unsigned epoch_ = 0;          // commit_all() count
