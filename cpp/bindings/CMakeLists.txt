@@ -8,6 +8,9 @@ find_package(pybind11 2.12 CONFIG REQUIRED)
 
 file(GLOB VFO_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 python_add_library(_core MODULE WITH_SOABI ${VFO_BINDING_SOURCES})
+# Each binding file spends most of its compile parsing pybind11 and Eigen: compiled as two unity
+# sources (one per core of a 2-core machine), they parse them twice instead of once a file.
+set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 target_link_libraries(_core PRIVATE vfo::core pybind11::headers tomlplusplus::tomlplusplus)
 if(TARGET vfo::lcm_driver)
   target_link_libraries(_core PRIVATE vfo::lcm_driver)
