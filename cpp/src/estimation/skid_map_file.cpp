@@ -1,4 +1,5 @@
 #include "vfo/estimation/skid_map_file.hpp"
+#include "vfo/util/fnv1a.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -127,14 +128,7 @@ MapSaveResult save_map_atomically(const SkidMemory& memory, const std::string& p
 }
 
 std::int64_t memory_hash(const SkidMemory& memory) noexcept {
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 (as vfo::fnv1a64)
-  const auto mix = [&h](const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      h ^= bytes[i];
-      h *= 1099511628211ull;
-    }
-  };
+  Fnv1a64 h;
   bool any = false;
   for (int ih = 0; ih < memory.heading_bins(); ++ih) {
     for (int iy = 0; iy < memory.cells(); ++iy) {
@@ -144,8 +138,8 @@ std::int64_t memory_hash(const SkidMemory& memory) noexcept {
         const Eigen::Vector2d m = memory.mean(ix, iy, ih);
         const int index[3] = {ix, iy, ih};
         const double values[3] = {w, m[0], m[1]};
-        mix(index, sizeof index);
-        mix(values, sizeof values);
+        h.add(index, sizeof index);
+        h.add(values, sizeof values);
         any = true;
       }
     }
@@ -153,9 +147,9 @@ std::int64_t memory_hash(const SkidMemory& memory) noexcept {
   if (!any) return 0;
   const double grid[3] = {memory.centre_x(), memory.centre_y(), memory.cell_size()};
   const int sizes[2] = {memory.cells(), memory.heading_bins()};
-  mix(grid, sizeof grid);
-  mix(sizes, sizeof sizes);
-  return static_cast<std::int64_t>(h);
+  h.add(grid, sizeof grid);
+  h.add(sizes, sizeof sizes);
+  return static_cast<std::int64_t>(h.value());
 }
 
 }  // namespace vfo

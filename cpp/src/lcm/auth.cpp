@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "vfo/lcm/clock.hpp"
+#include "vfo/util/fnv1a.hpp"
 
 namespace vfo {
 
@@ -35,12 +36,9 @@ std::uint64_t get_u64(const std::uint8_t* p) noexcept {
 }
 
 std::uint64_t fnv1a(const char* s) noexcept {
-  std::uint64_t h = 14695981039346656037ull;
-  for (; *s != '\0'; ++s) {
-    h ^= static_cast<unsigned char>(*s);
-    h *= 1099511628211ull;
-  }
-  return h;
+  Fnv1a64 h;
+  h.add(s, std::strlen(s));
+  return h.value();
 }
 
 }  // namespace

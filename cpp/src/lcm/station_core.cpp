@@ -11,6 +11,7 @@
 #include "vfo/estimation/skid_map_file.hpp"
 #include "vfo/lcm/station_lcm.hpp"
 #include "vfo/util/validate.hpp"
+#include "vfo/util/fnv1a.hpp"
 
 namespace vfo {
 
@@ -34,12 +35,9 @@ const StationParams& validated(const StationParams& p) {
 }  // namespace
 
 std::int64_t fnv1a64(const char* data, std::size_t size) noexcept {
-  std::uint64_t h = 14695981039346656037ull;
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ull;
-  }
-  return static_cast<std::int64_t>(h);
+  Fnv1a64 h;
+  h.add(data, size);
+  return static_cast<std::int64_t>(h.value());
 }
 
 std::int64_t config_hash(const ExperimentConfig& config) {
