@@ -163,7 +163,7 @@ double kinematic_per_lap(bool learning, double seconds = 30.0) {
   return std::sqrt(sq / n_sq);
 }
 
-// Measured: 23.85 mm without learning (30 s), 4.17 mm with learning after 20 s (3.38 mm with the
+// Measured: 23.85 mm without learning (30 s), 4.13 mm with learning after 20 s (3.38 mm with the
 // leak 0.01 that let long runs drift: LongRunDoesNotDrift).
 TEST(SkidLearning, PerLapSkidOnTheKinematicPlantIsLearnedWithin20s) {
   const double off = kinematic_per_lap(false);
@@ -214,8 +214,8 @@ std::string learned_map(const std::string& ground, const std::string& name) {
 
 // The map learned on C (30 s) loaded on B, and the same map shifted by 0.5 m on C: after 2 laps
 // no worse than the observer alone (the places whose miss opposes what they learned lose it).
-// Measured: B alone 3.57 mm, with C's map 3.03 mm (12.5 mm without `distrust`); C alone 13.67 mm,
-// with the shifted map 8.58 mm (14.7 mm without `distrust`).
+// Measured: B alone 3.57 mm, with C's map 3.17 mm (12.5 mm without `distrust`); C alone 13.67 mm,
+// with the shifted map 8.57 mm (14.7 mm without `distrust`).
 TEST(SkidLearning, MapOfAnotherFloorDoesNoHarmAfterTwoLaps) {
   const std::string map = learned_map("C", "skid_map_C.txt");
   const double alone = rms_after_two_laps(run(short_run("B", false)));
