@@ -1,18 +1,23 @@
-// How far can a skid feed-forward go on ground C? An oracle bound for the skid memory.
+// How far can a skid feed-forward go on ground C? Oracle bounds for the skid memory.
 //
-// The Table 1 experiment of ClosedLoopSim, with the loop's estimator replaced by the plant's TRUE
-// skid-slip (TrueSkidSlip, relative to the wheel command, as model (2) defines it):
-//  - "now": the truth at the frame's exposure (what a perfect estimator could know);
-//  - "ahead τ": the truth τ later in the same run (acausal), found as a fixed point over repeated
-//    runs (run k is fed run k − 1's truth at t + τ; deterministic sim, same vision noise), i.e.
-//    what a perfect skid memory with lead τ would feed.
-// The loop around the feed is the production one: OracleLoop below runs the same filter, half-step
-// prediction, law, wheel mapping and command history as TrackingLoop; fed the observer's
-// estimate it reproduces run_experiment() bit for bit (first test), so the oracle differs from
-// the product in the skid it feeds and nothing else. No oracle hook in the production loop.
+// The Table 1 experiment of ClosedLoopSim with the loop's skid estimate replaced or completed by
+// what only the simulation knows. OracleLoop below runs the same filter, half-step prediction, law,
+// wheel mapping and command history as TrackingLoop; fed the observer's estimate it reproduces
+// run_experiment() bit for bit (first test), so an oracle differs from the product in the skid it
+// feeds and nothing else. No oracle hook is in the production loop.
 //
-// Figures are printed (a diagnostic); the assertions are the properties this file found sure:
-// fidelity, and the physical limit (the patch cannot give the centripetal force the circle needs).
+// Found (vision seed 1, recommended config, steady-state RMS ON with settle 2 s; product 10.23 mm
+// without learning, 7.05 mm with):
+//  - The plant's TRUE skid-slip fed to the law (now, or read ahead as a fixed point over runs) is
+//    worse than the observer on every floor (C 87–239 mm, uniform C 1.8 vs 0.9 mm): model (2)'s
+//    skid is q̇ − G(q)u, so it holds the plant's answer to the command itself — fed back it is a
+//    feedback on u (an integrator), not an exogenous disturbance.
+//  - Learning from the exact error by time (an ideal memory: exact, no spatial blur) reaches
+//    3.73 mm on C (ON/OFF 0.140) when it learns through the slide; skipping the frames where the
+//    wheels slide, as the product does, it stays at 7.9 mm — the product's figure.
+//  - C's patch cannot give the circle's centripetal force (demand/grip up to 1.63 over 42° of the
+//    lap), but a command that pre-positions the robot would need only ≥ 1.6 mm of error there.
+// Figures are printed (diagnostics); the assertions are the properties found sure.
 
 #include <gtest/gtest.h>
 
@@ -319,9 +324,9 @@ TEST(SkidOracle, DiagnosticTrueSkidFeedOnGroundC) {
       const OracleRun now = run_oracle(c, Feed::kTruthNow, {wheels, guard, 0.0});
       std::printf("C true skid (vs %s%s) now: steady RMS ON %.2f mm, ON/OFF %.3f\n", name, guard ? ", guarded" : "",
                   1e3 * now.rms().on_steady, now.rms().ratio());
-      for (double lead : {1.0 / 128.0, 0.05, 0.1, 0.2}) {
+      for (double lead : {0.05, 0.2}) {
         OracleRun run = now;
-        for (int i = 1; i <= 4; ++i) {
+        for (int i = 1; i <= 3; ++i) {
           run = run_oracle(c, Feed::kTruthAhead, {wheels, guard, lead}, &run);
           std::printf("C true skid (vs %s%s) %.3f s ahead, iteration %d: steady RMS ON %.2f mm, ON/OFF %.3f\n", name,
                       guard ? ", guarded" : "", lead, i, 1e3 * run.rms().on_steady, run.rms().ratio());
@@ -335,9 +340,9 @@ TEST(SkidOracle, DiagnosticTrueSkidFeedOnGroundC) {
 // learns, read `lead` ahead), fixed point over repeated runs.
 TEST(SkidOracle, DiagnosticObserverReadAheadOnGroundC) {
   const ExperimentConfig c = config_c();
-  for (double lead : {0.0, 1.0 / 128.0, 0.05, 0.1, 0.2}) {
+  for (double lead : {0.0, 0.05, 0.2}) {
     OracleRun run = run_oracle(c, Feed::kObserver);
-    for (int i = 1; i <= 4; ++i) {
+    for (int i = 1; i <= 3; ++i) {
       run = run_oracle(c, Feed::kObserverAhead, {false, false, lead}, &run);
       std::printf("C observer's estimate read %.3f s ahead, iteration %d: steady RMS ON %.2f mm, ON/OFF %.3f\n", lead,
                   i, 1e3 * run.rms().on_steady, run.rms().ratio());
@@ -353,9 +358,9 @@ TEST(SkidOracle, DiagnosticTrueSkidFeedShareAndLowPass) {
     if (std::string(g) == "uniform C") c.experiment.ground.mu_variation = 0.0;
     const Rms observer = run_oracle(c, Feed::kObserver).rms();
     std::printf("%s observer: steady RMS ON %.2f mm, ON/OFF %.3f\n", g, 1e3 * observer.on_steady, observer.ratio());
-    for (bool wheels : {false, true}) {
-      for (double share : {0.4, 0.7, 1.0}) {
-        for (double low_pass : {0.0, 0.05, 0.2}) {
+    for (bool wheels : {false}) {
+      for (double share : {0.7, 1.0}) {
+        for (double low_pass : {0.0, 0.05}) {
           const Rms r = run_oracle(c, Feed::kTruthNow, {wheels, true, 0.0, share, low_pass}).rms();
           std::printf("%s true skid vs %s, guarded, share %.1f, low-pass %.2f s: steady RMS ON %.2f mm, ON/OFF %.3f\n",
                       g, wheels ? "wheels" : "command", share, low_pass, 1e3 * r.on_steady, r.ratio());
@@ -396,6 +401,21 @@ TEST(SkidOracle, DiagnosticProductErrorByPhaseOnGroundC) {
     for (int b = 5; b < 12; ++b) rest += sq[b], n_rest += count[b];
     std::printf("; share of the squared error on 0-150 deg %.0f %%, RMS elsewhere %.2f mm\n", 100.0 * patch / total,
                 1e3 * std::sqrt(rest / n_rest));
+    // Frames where the wheels slide (true skid angle above the observer's max_skid_angle).
+    const double limit = std::tan(c.experiment.loop.observer.max_skid_angle) * CircleParams{}.speed;
+    double sq_slide = 0.0, sq_grip = 0.0;
+    int n_slide = 0, n_grip = 0;
+    last_switch = -1e9;
+    for (Eigen::Index i = 0; i < tr.t.size(); ++i) {
+      if (i > 0 && tr.compensation[i] != tr.compensation[i - 1]) last_switch = tr.t[i];
+      if (tr.t[i] < 0.0 || !tr.compensation[i] || tr.t[i] - last_switch < 2.0) continue;
+      const bool slides = tr.v_s_local_true.row(i).norm() > limit;
+      (slides ? sq_slide : sq_grip) += tr.e_norm[i] * tr.e_norm[i];
+      ++(slides ? n_slide : n_grip);
+    }
+    std::printf("C %s learning: sliding on %.1f %% of the steady ON frames, RMS there %.2f mm, elsewhere %.2f mm\n",
+                learning ? "with" : "without", 100.0 * n_slide / (n_slide + n_grip), 1e3 * std::sqrt(sq_slide / std::max(n_slide, 1)),
+                1e3 * std::sqrt(sq_grip / n_grip));
   }
 }
 
@@ -486,7 +506,10 @@ TEST(SkidOracle, GroundCHasAPatchWhereTheCircleNeedsMoreThanTheWheelsGrip) {
 // The next feed of the ideal time-indexed ILC: feed + gain · missed(t + lead), missed = −(ė + kp e)
 // (the inverse of the loop's first-order error model, as TrackingLoop::learn) from the TRUE error,
 // averaged over `window` s (the Q-filter).
-OracleRun next_ilc_feed(const OracleRun& run, double kp, double gain, double lead, double window, double forgetting) {
+// `sliding`: nothing is learned at frames whose Q-window holds a true skid angle above it (the
+// product's rule: the memory learns only where the wheels grip), the feed there only leaks.
+OracleRun next_ilc_feed(const OracleRun& run, double kp, double gain, double lead, double window, double forgetting,
+                        double sliding = 10.0, double speed = 0.93, bool slide_at_fed_place = false) {
   OracleRun next = run;
   const std::size_t n = run.t.size();
   const double T = run.t[1] - run.t[0];
@@ -497,6 +520,14 @@ OracleRun next_ilc_feed(const OracleRun& run, double kp, double gain, double lea
     const std::ptrdiff_t a = std::max<std::ptrdiff_t>(c - half, 0);
     const std::ptrdiff_t b = std::min<std::ptrdiff_t>(c + half, static_cast<std::ptrdiff_t>(n) - 1);
     if (!(a < b) || !run.on[k]) continue;
+    bool slid = false;
+    const std::ptrdiff_t sa = slide_at_fed_place ? std::max<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(k) - half, 0) : a;
+    const std::ptrdiff_t sb = slide_at_fed_place ? std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(k) + half, static_cast<std::ptrdiff_t>(n) - 1) : b;
+    for (std::ptrdiff_t i = sa; i <= sb; ++i) slid = slid || run.v_s_local[static_cast<std::size_t>(i)].norm() > std::tan(sliding) * speed;
+    if (slid) {
+      next.feed[k] = (1.0 - forgetting) * run.feed[k];
+      continue;
+    }
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
     for (std::ptrdiff_t i = a; i <= b; ++i) mean += run.e[static_cast<std::size_t>(i)];
     mean /= static_cast<double>(b - a + 1);
@@ -530,11 +561,11 @@ OracleRun next_missed_skid_feed(const OracleRun& run, double gain, double lead, 
 // (exact, no spatial blur, the same instants every run), with the memory's sliding guard.
 TEST(SkidOracle, DiagnosticObserverPlusTrueMissedSkidOnGroundC) {
   const ExperimentConfig c = config_c();
-  for (bool wheels : {false, true}) {
-    for (double gain : {0.3, 0.7}) {
-      for (double lead : {0.0, 0.05, 0.1}) {
+  for (bool wheels : {false}) {
+    for (double gain : {0.3}) {
+      for (double lead : {0.0, 0.1}) {
         OracleRun run = run_oracle(c, Feed::kObserver, {wheels});
-        for (int i = 1; i <= 6; ++i) {
+        for (int i = 1; i <= 4; ++i) {
           run = next_missed_skid_feed(run, gain, lead, 0.2);
           run = run_oracle(c, Feed::kObserverPlusFeed, {wheels, true}, &run);
           std::printf("C observer + true missed skid (vs %s) gain %.1f lead %.2f s, run %d: steady RMS ON %.2f mm, "
@@ -551,19 +582,81 @@ TEST(SkidOracle, DiagnosticObserverPlusTrueMissedSkidOnGroundC) {
 TEST(SkidOracle, DiagnosticIdealTimeIndexedLearningOnGroundC) {
   const ExperimentConfig c = config_c();
   const double kp = c.experiment.loop.vfo.kp;
-  for (double gain : {0.3, 0.7}) {
-    for (double lead : {0.0, 0.05, 0.1}) {
-      for (double window : {0.1, 0.3}) {
-        OracleRun run = run_oracle(c, Feed::kObserver);
-        for (int i = 1; i <= 8; ++i) {
-          run = next_ilc_feed(run, kp, gain, lead, window, 0.2);
-          run = run_oracle(c, Feed::kObserverPlusFeed, {false, true}, &run);
-          std::printf("C observer + ideal ILC gain %.1f lead %.2f s Q %.1f s, run %d: steady RMS ON %.2f mm, ON/OFF %.3f\n",
-                      gain, lead, window, i, 1e3 * run.rms().on_steady, run.rms().ratio());
+  for (double sliding : {10.0, 0.3}) {
+    for (double gain : {0.3, 0.7}) {
+      for (double lead : {0.1}) {
+        for (double window : {0.5}) {
+          OracleRun run = run_oracle(c, Feed::kObserver);
+          for (int i = 1; i <= 6; ++i) {
+            run = next_ilc_feed(run, kp, gain, lead, window, 0.2, sliding);
+            run = run_oracle(c, Feed::kObserverPlusFeed, {false, true}, &run);
+            std::printf("C observer + ideal ILC%s gain %.1f lead %.2f s Q %.1f s, run %d: steady RMS ON %.2f mm, "
+                        "ON/OFF %.3f\n", sliding < 1.0 ? " (not where sliding)" : "", gain, lead, window, i,
+                        1e3 * run.rms().on_steady, run.rms().ratio());
+          }
         }
       }
     }
   }
+}
+
+// Diagnostic: the ideal ILC that feeds what the slide missed at the places BEFORE it (learning
+// from t + lead, fed only where the wheels grip): pre-positioning ahead of the patch.
+TEST(SkidOracle, DiagnosticIdealLearningFedAheadOfTheSlideOnGroundC) {
+  const ExperimentConfig c = config_c();
+  const double kp = c.experiment.loop.vfo.kp;
+  for (double gain : {0.3, 0.7}) {
+    for (double lead : {0.1, 0.2}) {
+      OracleRun run = run_oracle(c, Feed::kObserver);
+      for (int i = 1; i <= 6; ++i) {
+        run = next_ilc_feed(run, kp, gain, lead, 0.5, 0.2, 0.3, 0.93, true);
+        run = run_oracle(c, Feed::kObserverPlusFeed, {false, true}, &run);
+        std::printf("C observer + ideal ILC fed ahead of the slide gain %.1f lead %.2f s, run %d: steady RMS ON %.2f mm, "
+                    "ON/OFF %.3f\n", gain, lead, i, 1e3 * run.rms().on_steady, run.rms().ratio());
+      }
+    }
+  }
+}
+
+// Diagnostic: the best ideal learning above (gain 0.7, lead 0.1 s, Q 0.5 s, fed only where the
+// wheels grip) on every paper ground and on uniform C, against the product's figures.
+TEST(SkidOracle, DiagnosticIdealLearningOnEveryGround) {
+  for (const char* g : {"A", "B", "C", "uniform C"}) {
+    ExperimentConfig c = config_c();
+    c.experiment.ground = ground_preset(std::string(g) == "uniform C" ? "C" : g);
+    if (std::string(g) == "uniform C") c.experiment.ground.mu_variation = 0.0;
+    OracleRun run = run_oracle(c, Feed::kObserver);
+    const Rms observer = run.rms();
+    for (int i = 1; i <= 4; ++i) {
+      run = next_ilc_feed(run, c.experiment.loop.vfo.kp, 0.7, 0.1, 0.5, 0.2, 0.3, 0.93, true);
+      run = run_oracle(c, Feed::kObserverPlusFeed, {false, true}, &run);
+    }
+    std::printf("%s: observer %.2f mm, ON/OFF %.3f; + ideal learning after 4 runs %.2f mm, ON/OFF %.3f\n", g,
+                1e3 * observer.on_steady, observer.ratio(), 1e3 * run.rms().on_steady, run.rms().ratio());
+  }
+}
+
+// The oracle bound of a skid memory on C: the observer plus the ideal time-indexed ILC learning
+// THROUGH the slide (every frame, the exact error, Q 0.5 s, lead 0.05 s, leak 0.2, gain 1), each run
+// with a fresh vision seed (so it cannot learn one noise realisation), against the same learning
+// that skips the frames where the wheels slide (the product's rule). Runs 7–12 are averaged: the
+// converged regime (run 1 overshoots).
+TEST(SkidOracle, LearningThroughTheSlideBeatsSkippingItOnGroundC) {
+  const ExperimentConfig c = config_c();
+  const double kp = c.experiment.loop.vfo.kp;
+  double converged[2] = {0.0, 0.0}, ratio[2] = {0.0, 0.0};
+  for (int skip = 0; skip < 2; ++skip) {
+    OracleRun run = run_oracle(c, Feed::kObserver);
+    std::printf("C observer + ideal ILC %s the slide, steady RMS ON by run [mm]:", skip ? "skipping" : "through");
+    for (int i = 1; i <= 12; ++i) {
+      run = next_ilc_feed(run, kp, 1.0, 0.05, 0.5, 0.2, skip ? 0.3 : 10.0);
+      run = run_oracle(c, Feed::kObserverPlusFeed, {false, true}, &run, 1 + static_cast<std::uint64_t>(i));
+      std::printf(" %.2f", 1e3 * run.rms().on_steady);
+      if (i > 6) converged[skip] += run.rms().on_steady / 6.0, ratio[skip] += run.rms().ratio() / 6.0;
+    }
+    std::printf("; runs 7-12: %.2f mm, ON/OFF %.3f\n", 1e3 * converged[skip], ratio[skip]);
+  }
+  EXPECT_LT(converged[0], 0.75 * converged[1]) << "learning through the slide vs skipping it";
 }
 
 }  // namespace
