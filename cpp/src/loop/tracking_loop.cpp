@@ -151,15 +151,15 @@ Eigen::Vector2d rotated(double angle, const Eigen::Vector2d& v) {
 
 }  // namespace
 
-Eigen::Vector3d TrackingLoop::predict(double t, const Eigen::Vector3d& pose, double horizon,
-                                      const SkidSlipEstimate& estimate, SkidSlip& slip) const noexcept {
+Eigen::Vector3d predict_pose(const CommandHistory& history, double t, const Eigen::Vector3d& pose, double horizon,
+                             const SkidSlipEstimate& estimate, bool compensating, SkidSlip& slip) noexcept {
   // slip holds the estimate fed to the law (zero while compensation is OFF).
-  const bool on = compensation_;
+  const bool on = compensating;
   const Eigen::Vector2d fixed = on ? estimate.v_s_world_fixed : Eigen::Vector2d::Zero();
   const Eigen::Vector2d turning = on ? Eigen::Vector2d(estimate.slip.v_s - fixed) : Eigen::Vector2d::Zero();
   const double omega_s = on ? estimate.slip.omega_s : 0.0;
   Eigen::Vector3d q = pose;
-  history_.for_each_piece(t, t + horizon, [&](double from, double to, const Eigen::Vector2d& u) {
+  history.for_each_piece(t, t + horizon, [&](double from, double to, const Eigen::Vector2d& u) {
     const double h = to - from;
     const double dtheta = h * (u[0] + omega_s);
     const double mid = q[0] + 0.5 * dtheta;
@@ -384,7 +384,7 @@ void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose,
   const double horizon =
       params_.vision_latency + (params_.predict_half_step ? 0.5 * filter_.last_interval() : 0.0);
   if (horizon > 0.0) {
-    status_.pose_used = predict(t, pose, horizon, status_.skid_slip, slip);
+    status_.pose_used = predict_pose(history_, t, pose, horizon, status_.skid_slip, compensation_, slip);
     const ReferenceSample ahead = trajectory_->sample(status_.tau + horizon);
     if (learning_) apply_memory(measured, status_.pose_used, horizon, ahead, slip);
     status_.control = tracker_.compute(ahead, status_.pose_used, slip);

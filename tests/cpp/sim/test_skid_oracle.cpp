@@ -12,9 +12,12 @@
 //    worse than the observer on every floor (C 87–239 mm, uniform C 1.8 vs 0.9 mm): model (2)'s
 //    skid is q̇ − G(q)u, so it holds the plant's answer to the command itself — fed back it is a
 //    feedback on u (an integrator), not an exogenous disturbance.
-//  - Learning from the exact error by time (an ideal memory: exact, no spatial blur) reaches
-//    3.73 mm on C (ON/OFF 0.140) when it learns through the slide; skipping the frames where the
-//    wheels slide, as the product does, it stays at 7.9 mm — the product's figure.
+//  - Learning from the exact error by time (an ideal memory: exact, no spatial blur, a fresh vision
+//    seed each run) reaches 3.73 mm on C (ON/OFF 0.140) when it learns through the slide (gain 1,
+//    lead 0.05 s, Q 0.5 s, leak 0.2); skipping the frames where the wheels slide, as the product
+//    does, it stays at 7.9 mm — the product's figure. It is fragile: Q 0.4 s diverges.
+//  - The product's memory set the same way (sliding_angle 1.5, lead 0.05, learning_gain 1.0) gets
+//    C 6.59 mm, ON/OFF 0.204, but uniform B 0.78 mm (0.72 with the defaults): not a default.
 //  - C's patch cannot give the circle's centripetal force (demand/grip up to 1.63 over 42° of the
 //    lap), but a command that pre-positions the robot would need only ≥ 1.6 mm of error there.
 // Figures are printed (diagnostics); the assertions are the properties found sure.
@@ -90,7 +93,7 @@ class OracleLoop {
     Eigen::Vector3d pose = measured_;
     ReferenceSample ref = reference_;
     if (horizon > 0.0) {
-      pose = predict(horizon, on, estimate, slip);
+      pose = predict_pose(history_, t_, measured_, horizon, estimate, on, slip);
       ref = trajectory_->sample(t_ - t0_ + horizon);
     }
     const VfoOutput u = tracker_.compute(ref, pose, slip);
@@ -103,36 +106,6 @@ class OracleLoop {
   }
 
  private:
-  // TrackingLoop::predict: the pose carried `horizon` ahead over the last command with the skid.
-  Eigen::Vector3d predict(double horizon, bool on, const SkidSlipEstimate& estimate, SkidSlip& slip) const {
-    const auto rotated = [](double a, const Eigen::Vector2d& v) {
-      return Eigen::Vector2d(std::cos(a) * v[0] - std::sin(a) * v[1], std::sin(a) * v[0] + std::cos(a) * v[1]);
-    };
-    const Eigen::Vector2d fixed = on ? estimate.v_s_world_fixed : Eigen::Vector2d::Zero();
-    const Eigen::Vector2d turning = on ? Eigen::Vector2d(estimate.slip.v_s - fixed) : Eigen::Vector2d::Zero();
-    const double omega_s = on ? estimate.slip.omega_s : 0.0;
-    const Eigen::Vector3d& start = measured_;
-    Eigen::Vector3d q = start;
-    history_.for_each_piece(t_, t_ + horizon, [&](double from, double to, const Eigen::Vector2d& u) {
-      const double h = to - from;
-      const double dtheta = h * (u[0] + omega_s);
-      const double mid = q[0] + 0.5 * dtheta;
-      const double half = 0.5 * dtheta;
-      const double chord = std::abs(half) < 1e-6 ? 1.0 : std::sin(half) / half;
-      const Eigen::Vector2d v_s = rotated(mid - start[0], turning) + fixed;
-      q[0] += dtheta;
-      q[1] += h * (u[1] * chord * std::cos(mid) + v_s[0]);
-      q[2] += h * (u[1] * chord * std::sin(mid) + v_s[1]);
-    });
-    if (on) {
-      const double turn = q[0] - start[0];
-      slip.v_s = rotated(turn, turning) + fixed;
-      slip.dv_s = rotated(turn, estimate.slip.dv_s);
-      slip.dv_s_du2 = rotated(turn, estimate.slip.dv_s_du2);
-    }
-    return q;
-  }
-
   std::shared_ptr<const Trajectory> trajectory_;
   TrackingLoopParams p_;
   PoseFilter filter_;
@@ -171,6 +144,7 @@ struct OracleRun {
   std::vector<Eigen::Vector2d> v_s_local;  // the same in the robot frame [m/s]
   std::vector<Eigen::Vector3d> q;          // true pose
   std::vector<Eigen::Vector2d> e;          // reference − pose, global [m]
+  std::vector<Eigen::Vector2d> e_measured; // reference − the frame's measured pose [m]
   std::vector<Eigen::Vector2d> feed;       // kObserverPlusFeed: added to the estimate [m/s]
   std::vector<Eigen::Vector2d> fed_local;  // the skid fed, robot frame [m/s]
   std::vector<double> fed_omega_s;         // [rad/s]
@@ -291,6 +265,7 @@ OracleRun run_oracle(const ExperimentConfig& c, Feed feed, TruthFeed how = {}, c
     out.fed_omega_s.push_back(est.slip.omega_s);
     out.q.push_back(q);
     out.e.emplace_back(ref.x - q[1], ref.y - q[2]);
+    out.e_measured.emplace_back(ref.x - frame.x, ref.y - frame.y);
     out.feed.push_back(feed == Feed::kObserverPlusFeed ? previous->feed[k] : Eigen::Vector2d::Zero());
     out.on.push_back(on);
     plant.advance(T);
@@ -618,8 +593,9 @@ TEST(SkidOracle, DiagnosticIdealLearningFedAheadOfTheSlideOnGroundC) {
   }
 }
 
-// Diagnostic: the best ideal learning above (gain 0.7, lead 0.1 s, Q 0.5 s, fed only where the
-// wheels grip) on every paper ground and on uniform C, against the product's figures.
+// Diagnostic: the oracle of LearningThroughTheSlideBeatsSkippingItOnGroundC (ideal time-indexed
+// learning through the slide, fresh vision seeds) on every paper ground and on uniform C: the mean
+// of runs 5-8 against the observer alone.
 TEST(SkidOracle, DiagnosticIdealLearningOnEveryGround) {
   for (const char* g : {"A", "B", "C", "uniform C"}) {
     ExperimentConfig c = config_c();
@@ -627,12 +603,14 @@ TEST(SkidOracle, DiagnosticIdealLearningOnEveryGround) {
     if (std::string(g) == "uniform C") c.experiment.ground.mu_variation = 0.0;
     OracleRun run = run_oracle(c, Feed::kObserver);
     const Rms observer = run.rms();
-    for (int i = 1; i <= 4; ++i) {
-      run = next_ilc_feed(run, c.experiment.loop.vfo.kp, 0.7, 0.1, 0.5, 0.2, 0.3, 0.93, true);
-      run = run_oracle(c, Feed::kObserverPlusFeed, {false, true}, &run);
+    double mean = 0.0, ratio = 0.0;
+    for (int i = 1; i <= 8; ++i) {
+      run = next_ilc_feed(run, c.experiment.loop.vfo.kp, 1.0, 0.05, 0.5, 0.2);
+      run = run_oracle(c, Feed::kObserverPlusFeed, {false, true}, &run, 1 + static_cast<std::uint64_t>(i));
+      if (i > 4) mean += run.rms().on_steady / 4.0, ratio += run.rms().ratio() / 4.0;
     }
-    std::printf("%s: observer %.2f mm, ON/OFF %.3f; + ideal learning after 4 runs %.2f mm, ON/OFF %.3f\n", g,
-                1e3 * observer.on_steady, observer.ratio(), 1e3 * run.rms().on_steady, run.rms().ratio());
+    std::printf("%s: observer %.2f mm, ON/OFF %.3f; + ideal learning through the slide (runs 5-8) %.2f mm, ON/OFF %.3f\n",
+                g, 1e3 * observer.on_steady, observer.ratio(), 1e3 * mean, ratio);
   }
 }
 
@@ -657,6 +635,41 @@ TEST(SkidOracle, LearningThroughTheSlideBeatsSkippingItOnGroundC) {
     std::printf("; runs 7-12: %.2f mm, ON/OFF %.3f\n", 1e3 * converged[skip], ratio[skip]);
   }
   EXPECT_LT(converged[0], 0.75 * converged[1]) << "learning through the slide vs skipping it";
+}
+
+// Diagnostic: the product's memory made to learn through the slide as the oracle above
+// (sliding_angle 1.5 rad: no frame left out; lead 0.05 s; learning_gain 1.0), across floors,
+// against the defaults (vision seed 1): steady-state RMS ON [mm] / ON/OFF without learning, with
+// the defaults, with these settings.
+TEST(SkidOracle, DiagnosticMemoryLearningThroughTheSlideAcrossFloors) {
+  struct Case {
+    const char* name;
+    const char* ground;
+    double variation;  // mu_variation (< 0: the preset's)
+    double patch;      // patch_size [m] (< 0: the preset's)
+  };
+  const Case cases[] = {{"A", "A", -1, -1},         {"B", "B", -1, -1},           {"C", "C", -1, -1},
+                        {"uniform B", "B", 0.0, -1}, {"uniform C", "C", 0.0, -1},  {"C patch 0.06", "C", -1, 0.06},
+                        {"C patch 0.25", "C", -1, 0.25}, {"B patch 0.06", "B", -1, 0.06}};
+  for (const Case& k : cases) {
+    std::printf("%-13s", k.name);
+    for (int variant = 0; variant < 3; ++variant) {
+      ExperimentConfig c = default_experiment_config();
+      c.experiment.ground = ground_preset(k.ground);
+      if (k.variation >= 0) c.experiment.ground.mu_variation = k.variation;
+      if (k.patch > 0) c.experiment.ground.patch_size = k.patch;
+      LearningParams& l = c.experiment.loop.learning;
+      l.enabled = variant > 0;
+      if (variant == 2) l.sliding_angle = 1.5, l.lead = 0.05, l.learning_gain = 1.0;
+      const ExperimentTrace tr = run_experiment(make_trajectory(c.trajectory), c.experiment, 1);
+      const std::vector<double> t(tr.t.data(), tr.t.data() + tr.t.size());
+      const std::vector<double> e(tr.e_norm.data(), tr.e_norm.data() + tr.t.size());
+      const std::vector<char> on(tr.compensation.data(), tr.compensation.data() + tr.t.size());
+      const Rms r = rms_of(t, e, on);
+      std::printf("  %5.2f / %.3f", 1e3 * r.on_steady, r.ratio());
+    }
+    std::printf("   (off, defaults, through the slide)\n");
+  }
 }
 
 }  // namespace

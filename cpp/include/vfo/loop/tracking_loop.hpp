@@ -100,6 +100,14 @@ struct TrackingStatus {
   FrameCounters counters{};
 };
 
+/// The pose at exposure time t carried forward by `horizon` [s] over the commands of `history`
+/// applied from t on (and the last one after them), with the skid-slip `estimate` added while
+/// `compensating` (its robot-fixed part turning with the robot); `slip` (the estimate fed to the
+/// law) becomes the estimate at the predicted heading. TrackingLoop's prediction, shared with the
+/// tests that drive the same loop with another skid.
+Eigen::Vector3d predict_pose(const CommandHistory& history, double t, const Eigen::Vector3d& pose, double horizon,
+                             const SkidSlipEstimate& estimate, bool compensating, SkidSlip& slip) noexcept;
+
 class TrackingLoop {
  public:
   /// @throws std::invalid_argument on an invalid parameter (named) or a null trajectory.
@@ -183,12 +191,6 @@ class TrackingLoop {
   std::int64_t grip_scanned_ = 0;  // frames up to this one were checked for a slide
   std::int64_t last_slide_ = -1;   // the latest of them where the wheels slid
   double odometer_ = 0.0;  // path travelled while learning [m]: the memory's clock
-  /// The pose at exposure time t carried forward by `horizon` over the commands applied meanwhile
-  /// (from t on) and the last one after them, with the skid-slip `estimate` added (its
-  /// robot-fixed part turning with the robot); `slip` becomes the estimate at the predicted heading.
-  Eigen::Vector3d predict(double t, const Eigen::Vector3d& pose, double horizon,
-                          const SkidSlipEstimate& estimate, SkidSlip& slip) const noexcept;
-
   CommandHistory history_;
   bool compensation_;
   bool t0_fixed_ = false;
