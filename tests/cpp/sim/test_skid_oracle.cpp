@@ -299,7 +299,7 @@ TEST(SkidOracle, DiagnosticTrueSkidFeedOnGroundC) {
       const OracleRun now = run_oracle(c, Feed::kTruthNow, {wheels, guard, 0.0});
       std::printf("C true skid (vs %s%s) now: steady RMS ON %.2f mm, ON/OFF %.3f\n", name, guard ? ", guarded" : "",
                   1e3 * now.rms().on_steady, now.rms().ratio());
-      for (double lead : {0.05, 0.2}) {
+      for (double lead : {0.05, 0.1, 0.2}) {
         OracleRun run = now;
         for (int i = 1; i <= 3; ++i) {
           run = run_oracle(c, Feed::kTruthAhead, {wheels, guard, lead}, &run);
