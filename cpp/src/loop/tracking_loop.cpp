@@ -205,7 +205,6 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
     return;
   }
   if (!std::isfinite(compensating_since_)) compensating_since_ = status_.t;
-  if (!std::isfinite(compensating_since_)) compensating_since_ = status_.t;
   const Eigen::Vector2d position_error(status_.reference.x - measured[1], status_.reference.y - measured[2]);
   // A wheel at its speed limit (the last command rescaled) cannot follow a larger correction.
   const double wheels_free = status_.command.scale < 1.0 ? 0.0 : 1.0;
