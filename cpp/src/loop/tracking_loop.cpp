@@ -295,7 +295,8 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
                                -learned.sin_theta * missed_world[0] + learned.cos_theta * missed_world[1]);
   SkidMemory::Place place;
   if (!memory_.locate(learned.pose, place)) return;
-  const Eigen::Vector2d previous = learned.fed_confidence > 0.0 ? learned.fed_value : Eigen::Vector2d::Zero();
+  const SkidMemorySample m = memory_.query(place, odometer_);
+  const Eigen::Vector2d previous = m.confidence > 0.0 ? m.value : Eigen::Vector2d::Zero();
   // A place whose miss runs against what it learned (the correction fed there makes the error
   // worse) loses the weight of its earlier passes: its share fades, the next pass relearns it.
   const double stored = previous.squaredNorm();
@@ -308,9 +309,12 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   }
   if (!(learned.grip > 0.0) || slid_ahead) return;
   // u_{k+1} = Q (u_k + L e_k): the memory's value here, leaked, plus the gain times the miss.
-  // u_k is what was fed there: the value times the confidence the law's query at that frame had
-  // (a faded place relearns from what it fed, not from the value it no longer trusts).
-  const Eigen::Vector2d target = (1.0 - p.forgetting) * learned.fed_confidence * previous + p.learning_gain * missed;
+  // u_k is the memory's own value at this place times its confidence (the law reads it `lead`
+  // further on: the phase lead of the input, not of the update; a faded place relearns from what
+  // it fed, not from the value it no longer trusts). Not the value the law's query got at this
+  // frame: that was read at the predicted pose, a horizon further along, and learning from it
+  // would move the learned pattern back along the path by that much every pass.
+  const Eigen::Vector2d target = (1.0 - p.forgetting) * m.confidence * previous + p.learning_gain * missed;
   memory_.update(place, target, learned.distance, odometer_, learned.grip);
 }
 
@@ -326,11 +330,6 @@ void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Ve
   SkidMemory::Place place;
   const SkidMemorySample m = memory_.locate(at, place) ? memory_.query(place, odometer_, compensation_ ? &motion : nullptr) : SkidMemorySample{};
   status_.memory_confidence = m.confidence;
-  if (measured != nullptr && compensation_ && frames_end_ > window_begin_) {  // the frame learn() just took
-    LearnedFrame& frame = learned_frame(frames_end_ - 1);
-    frame.fed_value = m.value;
-    frame.fed_confidence = m.confidence;
-  }
   if (!(m.confidence > 0.0)) {
     status_.memory_correction.setZero();
     return;

@@ -68,8 +68,8 @@ ExperimentTrace run(const ExperimentConfig& c, std::uint64_t seed = 1) {
 
 // Measured (vision seed 1, Table 1 schedule, learning from the start of the warm-up; the memory
 // learns while compensating, from `settle` = 0.5 s after each switch ON): steady-state RMS ON
-// without / with learning A 2.93 / 1.84 mm, B 3.29 / 2.28 mm, C 10.23 / 7.03 mm; ON/OFF A 0.211 /
-// 0.158, B 0.189 / 0.158, C 0.285 / 0.221 (leak 0.2; C was 6.68 mm before places that disagree
+// without / with learning A 2.93 / 1.85 mm, B 3.29 / 2.28 mm, C 10.23 / 7.05 mm; ON/OFF A 0.211 /
+// 0.158, B 0.189 / 0.159, C 0.285 / 0.222 (leak 0.2; C was 6.68 mm before places that disagree
 // lost their weight: the price of the safety below; 7.19 mm before `settle`).
 TEST(SkidLearning, MemoryHelpsOnThePaperGrounds) {
   for (const char* g : {"A", "B", "C"}) {
@@ -163,7 +163,7 @@ double kinematic_per_lap(bool learning, double seconds = 30.0) {
   return std::sqrt(sq / n_sq);
 }
 
-// Measured: 23.85 mm without learning (30 s), 4.13 mm with learning after 20 s (3.38 mm with the
+// Measured: 23.85 mm without learning (30 s), 4.17 mm with learning after 20 s (3.38 mm with the
 // leak 0.01 that let long runs drift: LongRunDoesNotDrift).
 TEST(SkidLearning, PerLapSkidOnTheKinematicPlantIsLearnedWithin20s) {
   const double off = kinematic_per_lap(false);
@@ -214,8 +214,8 @@ std::string learned_map(const std::string& ground, const std::string& name) {
 
 // The map learned on C (30 s) loaded on B, and the same map shifted by 0.5 m on C: after 2 laps
 // no worse than the observer alone (the places whose miss opposes what they learned lose it).
-// Measured: B alone 3.57 mm, with C's map 3.17 mm (12.5 mm without `distrust`); C alone 13.67 mm,
-// with the shifted map 8.57 mm (14.7 mm without `distrust`).
+// Measured: B alone 3.57 mm, with C's map 3.03 mm (12.5 mm without `distrust`); C alone 13.67 mm,
+// with the shifted map 8.58 mm (14.7 mm without `distrust`).
 TEST(SkidLearning, MapOfAnotherFloorDoesNoHarmAfterTwoLaps) {
   const std::string map = learned_map("C", "skid_map_C.txt");
   const double alone = rms_after_two_laps(run(short_run("B", false)));

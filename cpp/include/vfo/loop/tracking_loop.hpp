@@ -172,10 +172,6 @@ class TrackingLoop {
     double path = 0.0;                                      // Σ distance from the window's start [m]
     Eigen::Vector2d error_sum = Eigen::Vector2d::Zero();    // Σ distance · error from it [m²]
     double cos_theta = 1.0, sin_theta = 0.0;                // of pose[0]
-    // What the memory fed at this frame (ILC's u_k there): its value and confidence as queried
-    // for the law's command, before the bounds of the feed.
-    Eigen::Vector2d fed_value = Eigen::Vector2d::Zero();    // [m/s], robot frame
-    double fed_confidence = 0.0;                            // [-]
   };
   static constexpr std::size_t kLearnedFrames = 128;
   std::array<LearnedFrame, kLearnedFrames> learned_{};
