@@ -20,9 +20,14 @@ export CCACHE_DIR := $(CURDIR)/build/ccache
 export CMAKE_CXX_COMPILER_LAUNCHER := ccache
 export CMAKE_C_COMPILER_LAUNCHER := ccache
 # One compiler name for both builds (ccache tells /usr/bin/c++ and /usr/bin/g++ apart; CMake and
-# scikit-build-core would pick one each). make fuzz-build names clang itself.
+# scikit-build-core would pick one each): g++/gcc unless CXX/CC come from the environment or the
+# command line. make fuzz-build names clang itself.
+ifeq ($(origin CXX),default)
 export CXX := g++
+endif
+ifeq ($(origin CC),default)
 export CC := gcc
+endif
 # pytest's workers: most of the suite waits on real-time runs (LCM, 64 Hz), two at once halve its wall time.
 PYTEST_WORKERS ?= 2
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)

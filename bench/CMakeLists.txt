@@ -38,7 +38,9 @@ endif()
 # vfo_skid_oracle_study: what the best skid feed-forward could do on ground C (the plant's true
 # skid, ideal time-indexed learning), printed; its loop is tests/cpp/sim/skid_oracle.hpp, whose
 # bit-identity with the product's loop vfo_tests asserts (SkidOracle.*). A study, not in ctest.
-find_package(GTest REQUIRED)
-add_executable(vfo_skid_oracle_study ${CMAKE_CURRENT_SOURCE_DIR}/oracle/skid_oracle_study.cpp)
-target_include_directories(vfo_skid_oracle_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/cpp/sim)
-target_link_libraries(vfo_skid_oracle_study PRIVATE vfo::core GTest::gtest GTest::gtest_main vfo::warnings)
+find_package(GTest)
+if(GTest_FOUND)
+  add_executable(vfo_skid_oracle_study ${CMAKE_CURRENT_SOURCE_DIR}/oracle/skid_oracle_study.cpp)
+  target_include_directories(vfo_skid_oracle_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/cpp/sim)
+  target_link_libraries(vfo_skid_oracle_study PRIVATE vfo::core GTest::gtest GTest::gtest_main vfo::warnings)
+endif()

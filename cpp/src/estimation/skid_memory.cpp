@@ -78,7 +78,8 @@ void SkidMemory::clear() noexcept {
 }
 
 bool SkidMemory::locate(const Eigen::Vector3d& pose, Place& c) const noexcept {
-  if (!pose.allFinite()) return false;
+  // A heading beyond 1e9 rad (≈ 1.6e8 turns) is no heading: its wrap below would lose the bins.
+  if (!pose.allFinite() || !(std::abs(pose[0]) < 1e9)) return false;
   const double half = 0.5 * (n_ - 1);
   const double fx = (pose[1] - cx_) * inv_cell_ + half;
   const double fy = (pose[2] - cy_) * inv_cell_ + half;

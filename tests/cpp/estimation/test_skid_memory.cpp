@@ -47,6 +47,38 @@ TEST(SkidMemory, ReturnsWhatWasLearnedAtThatPlaceOnlyAfterThePass) {
   EXPECT_EQ(m.query(Eigen::Vector3d(0.3, 0.6, 0.0), later).confidence, 0.0);
 }
 
+// The heading wraps into its bins for any heading a loop can have (many turns either way, every
+// bin count), always to the same place as the heading within [0, 2π); one beyond 1e9 rad is not
+// located (its wrap would lose the bins) rather than read out of the grid.
+TEST(SkidMemory, LocatesEveryHeadingInItsBinAndRefusesAnAbsurdOne) {
+  for (int bins : {1, 3, 8, 64}) {
+    LearningParams p = on();
+    p.heading_bins = bins;
+    const SkidMemory m(p, 0.0, 0.0);
+    for (double turns : {-1e6, -3.0, -1.0, 0.0, 1.0, 7.0, 1e6}) {
+      for (double theta : {0.0, 1e-13, -1e-13, 0.4, 3.1, 6.283185307179586 - 1e-12}) {
+        SkidMemory::Place a, b;
+        ASSERT_TRUE(m.locate(Eigen::Vector3d(theta, 0.1, 0.1), a));
+        ASSERT_TRUE(m.locate(Eigen::Vector3d(theta + 6.283185307179586 * turns, 0.1, 0.1), b));
+        for (int k = 0; k < 8; ++k) {
+          ASSERT_GE(b.index[k], 0);
+          ASSERT_LT(b.index[k], m.cells() * m.cells() * bins);
+        }
+        // The same corners up to the rounding of a large multiple of 2π.
+        double wa = 0.0, wb = 0.0;
+        for (int k = 0; k < 8; ++k) {
+          wa += a.weight[k] * a.index[k];
+          wb += b.weight[k] * b.index[k];
+        }
+        EXPECT_NEAR(wa, wb, 1e-3 * m.cells() * m.cells() * bins) << bins << " bins, " << turns << " turns";
+      }
+    }
+    SkidMemory::Place c;
+    EXPECT_FALSE(m.locate(Eigen::Vector3d(2e9, 0.1, 0.1), c));
+    EXPECT_FALSE(m.locate(Eigen::Vector3d(-2e9, 0.1, 0.1), c));
+  }
+}
+
 TEST(SkidMemory, InterpolatesTrilinearlyBetweenCorners) {
   SkidMemory m(on(), 0.0, 0.0);
   // Two corners' worth: learn at one corner exactly (weight 1 there), then at the next.
