@@ -151,7 +151,8 @@ BENCH_BEFORE ?= build/bench-base/build/bench/vfo_bench
 bench: install
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake -S . -B $(CPP_BUILD) -G Ninja -DVFO_BUILD_TESTS=ON -DVFO_BUILD_BENCHMARKS=ON \
 	  -DPython_EXECUTABLE=$(CURDIR)/$(PY) -DCMAKE_BUILD_TYPE=Release
-	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build $(CPP_BUILD) -j2 --target vfo_bench vfo-station vfo-robot-sim vfo_lcm_peer vfo_lcm_echo
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH cmake --build $(CPP_BUILD) -j2 --target vfo_bench vfo-station vfo-robot-sim vfo_lcm_peer vfo_lcm_echo \
+	  vfo_skid_oracle_study
 	if [ "$(BENCH_BEFORE)" = build/bench-base/build/bench/vfo_bench ] && [ ! -x $(BENCH_BEFORE) ]; then \
 	  rm -rf build/bench-base && mkdir -p build/bench-base/src && \
 	  git archive $(BENCH_BASE) | tar -x -C build/bench-base/src && \
