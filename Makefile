@@ -16,9 +16,10 @@ SAN_BUILD := build/sanitize
 FUZZ_BUILD := build/fuzz
 # ccache: the wheel (make install) compiles the library and programs make cpp has compiled, with the
 # same flags; their objects come from this cache (kept inside the checkout) instead of a second compile.
-export CCACHE_DIR := $(CURDIR)/build/ccache
-export CMAKE_CXX_COMPILER_LAUNCHER := ccache
-export CMAKE_C_COMPILER_LAUNCHER := ccache
+# (Each only when not already set in the environment or on the command line.)
+export CCACHE_DIR ?= $(CURDIR)/build/ccache
+export CMAKE_CXX_COMPILER_LAUNCHER ?= ccache
+export CMAKE_C_COMPILER_LAUNCHER ?= ccache
 # One compiler name for both builds (ccache tells /usr/bin/c++ and /usr/bin/g++ apart; CMake and
 # scikit-build-core would pick one each): g++/gcc unless CXX/CC come from the environment or the
 # command line. make fuzz-build names clang itself.

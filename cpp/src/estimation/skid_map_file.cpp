@@ -18,11 +18,9 @@ namespace {
 // A name beside `path` no other writer uses: .<name>.tmp-<pid>-<n>.
 std::string temporary_beside(const std::string& path) {
   static std::atomic<unsigned> counter{0};
-  const std::size_t slash = path.rfind('/');
-  const std::string folder = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return folder + "." + name + ".tmp-" + std::to_string(static_cast<long>(::getpid())) + "-" +
-         std::to_string(counter.fetch_add(1));
+  const std::size_t name = path.rfind('/') + 1;  // 0 for a bare name (npos + 1)
+  return path.substr(0, name) + "." + path.substr(name) + ".tmp-" + std::to_string(static_cast<long>(::getpid())) +
+         "-" + std::to_string(counter.fetch_add(1));
 }
 
 std::string errno_text() { return std::strerror(errno); }

@@ -107,9 +107,8 @@ void TrackingLoop::reset() noexcept {
   tracker_.reset();
   history_.clear();
   frames_end_ = 0;
-  start_window();
+  start_window();  // compensating_since_ too
   odometer_ = 0.0;
-  compensating_since_ = std::numeric_limits<double>::quiet_NaN();
   memory_.commit_all();
   t0_set_ = t0_fixed_;
   status_ = TrackingStatus{};
@@ -152,9 +151,8 @@ Eigen::Vector2d rotated(double angle, const Eigen::Vector2d& v) {
 }  // namespace
 
 Eigen::Vector3d predict_pose(const CommandHistory& history, double t, const Eigen::Vector3d& pose, double horizon,
-                             const SkidSlipEstimate& estimate, bool compensating, SkidSlip& slip) noexcept {
+                             const SkidSlipEstimate& estimate, bool on, SkidSlip& slip) noexcept {
   // slip holds the estimate fed to the law (zero while compensation is OFF).
-  const bool on = compensating;
   const Eigen::Vector2d fixed = on ? estimate.v_s_world_fixed : Eigen::Vector2d::Zero();
   const Eigen::Vector2d turning = on ? Eigen::Vector2d(estimate.slip.v_s - fixed) : Eigen::Vector2d::Zero();
   const double omega_s = on ? estimate.slip.omega_s : 0.0;
