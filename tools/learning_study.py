@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The skid memory ([learning], issue 22) on floors, robots and paths we do not have: the Table 1
+"""The skid memory ([learning]) on floors, robots and paths we do not have: the Table 1
 run of the recommended configuration with learning off and on, per case, as a markdown table.
 
 Steady-state RMS ON = RMS ‖e*‖ over the ON frames 2 s after each switch (vfo_py.learning_report);

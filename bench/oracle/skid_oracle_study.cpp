@@ -1,4 +1,4 @@
-// The skid-feed oracle study on ground C (issue 22): the diagnostics behind the figures quoted in
+// The skid-feed oracle study on ground C: the diagnostics behind the figures quoted in
 // tests/cpp/sim/test_skid_oracle.cpp. A study, not a test: each prints its figures and asserts
 // nothing; run `build/cpp/bench/vfo_skid_oracle_study` (a GoogleTest program for its filter:
 // --gtest_filter='*IdealTimeIndexed*'). Not registered with ctest.

@@ -1,4 +1,4 @@
-"""The skid memory's section of the demo report (``[learning]``, issue 22): the Table 1 run per
+"""The skid memory's section of the demo report (``[learning]``): the Table 1 run per
 ground with the memory off and on, and the map it learned on C beside the plant's friction field."""
 
 from __future__ import annotations

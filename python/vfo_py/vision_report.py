@@ -21,7 +21,7 @@ import numpy as np
 from vfo_py import vision as V
 
 MARKERS = ("led3", "apriltag")
-#: The accuracy targets of the vision system (issue 20) [m, m, rad].
+#: The accuracy targets of the vision system [m, m, rad].
 TARGET_BIAS, TARGET_SIGMA, TARGET_THETA = 0.0005, 0.0005, 0.003
 HEADINGS = (0.5, -2.2)
 

@@ -1,46 +1,31 @@
 #pragma once
 /// @file
 /// A spatial skid memory (`[learning]`): iterative learning control (ILC) of the skid-slip
-/// compensation over the floor. Along a repeated path it learns, per place, the correction to the
-/// observer's skid estimate that removes the tracking error the observer leaves there, and feeds
-/// it ahead of time.
-///
-/// Why ILC and a map over the floor. The error the observer leaves on a patchy floor repeats lap
-/// after lap at the same places (on C: ±16 mm, varying over ≈ 0.3 m of path, lap-to-lap spread
-/// ≈ 2 mm): a repeated disturbance, the case of iterative learning / repetitive control.
-/// Learning the observer's own error and feeding it (the first version) has the fixed point
-/// "feed the true skid", which is not a stable or even useful target where the grip saturates
-/// (the skid then grows with the compensation: C went to 24 mm at full share). ILC in the form
-/// u_{k+1}(p) = Q(p)[u_k(p) + γ L e_k(p)] (Bristow, Tharayil & Alleyne, "A survey of iterative
-/// learning control", IEEE Control Systems Magazine 26(3), 2006), with u the correction added to
-/// the estimated skid at place p:
-///  - L, the learning operator, is the inverse of the loop's first-order error model
-///    ė = −kp e + (fed skid − true skid) (the VFO law's position gain kp): the skid the
-///    compensation missed over a window is −(ė + kp e), from the measured pose error e =
-///    reference − pose alone, so it holds whatever the estimator and needs no plant model;
-///    γ < 1 (learning_gain) and the blend of a pass into the place's weight make a pass correct a
-///    part of the miss, the lap-to-lap map a contraction;
-///  - Q, a low-pass of what is learned, is what makes it robust — the survey's point: without Q,
-///    ILC converges in theory but learns the high-frequency error the loop cannot follow, which
-///    grows over the laps (measured here: with a 0.1 m window C diverged to 24 mm; 0.5 m: stable
-///    and 35 % better). Q is spatial: the miss is averaged along the path over `q_length` before it
-///    is learned, then spread on the grid's trilinear kernel; forgetting (a leak `forgetting` and
-///    the weight cap `memory_passes`) keeps Q < 1, so the map cannot drift. The leak must be a
-///    real one: what the loop's error does not show (learning noise along directions the error
-///    cannot see) is otherwise a random walk held only by the leak — with 0.01 a pass, 300 s on B
-///    (150 laps) took the map's RMS from 0.012 to 0.032 m/s and the error from 2.05 to 3.86 mm,
-///    above the 3.26 mm without learning; with 0.2 it stays at 2.1–2.2 mm (C 6.5–6.9 mm) and a
-///    learned value keeps γ/(γ + leak) ≈ 78 % of the miss (SkidLearning.LongRunDoesNotDrift);
-///  - what a pass teaches is held apart (`pass_gap`) and used from the next pass on, as u_{k+1}
-///    is built from u_k (otherwise the frames of one pass compound the same miss);
-///  - no learning where the wheels slide: where the skid measured after the fact exceeds
-///    `sliding_angle`, or a wheel hit its speed limit, a larger correction only makes the robot
-///    slide more (the compensation demands grip the ground does not have), so those places — and
-///    the places whose Q window holds a slide ahead of them — learn nothing.
-///  - ILC's identical initial condition: after the compensator is switched on (or the loop starts)
-///    nothing is learned for `settle` (the Q window must begin after it): the loop's own transient
-///    does not repeat, and learned it came back a lap later as a fake skid (uniform C: 0.90 →
-///    1.70 mm with learning; with `settle` 0.5 s: 0.89 mm, and C 7.17 mm instead of 7.19).
+/// compensation over the floor,
+///   u_{k+1}(p) = Q(p) [u_k(p) + γ L e_k(p)]
+/// (Bristow, Tharayil & Alleyne, "A survey of iterative learning control", IEEE Control Systems
+/// Magazine 26(3), 2006), u the correction added to the observer's skid estimate at place p. Along a
+/// repeated path it learns, per place, the skid the compensation missed there and feeds it ahead of
+/// time. Why each part (the measurements behind each: docs/skid_memory.md):
+///  - ILC of the error, not a map of the skid: the skid of model (2), q̇ − G(q)u, holds the plant's
+///    answer to the command, so feeding it back is a feedback on u, with no useful fixed point where
+///    the grip saturates;
+///  - L, the inverse of the loop's first-order error model ė = −kp e + (fed skid − true skid): the
+///    miss −(ė + kp e) comes from the measured pose error e = reference − pose alone, whatever the
+///    estimator, and needs no plant model; γ = learning_gain;
+///  - Q, a spatial low-pass (the miss averaged over q_length of path, then spread on the grid's
+///    trilinear kernel), and a real leak (forgetting, and the weight cap memory_passes): without
+///    them ILC learns the error the loop cannot follow, and the noise along directions the error
+///    cannot see is a random walk — the map drifts;
+///  - what a pass teaches joins the map from the next pass on (pass_gap): u_{k+1} is built from
+///    u_k, the frames of one pass do not compound the same miss;
+///  - no learning where the wheels slide (a skid angle beyond sliding_angle measured after the fact,
+///    or a wheel at its speed limit) or at a place whose Q window holds a slide ahead of it: a
+///    larger correction there only demands grip the ground does not have;
+///  - ILC's identical initial condition: nothing is learned for `settle` after the compensator is
+///    switched on (or the loop starts): the loop's own transient does not repeat;
+///  - distrust: a place whose miss runs against what it stored loses the weight of its earlier
+///    passes and relearns (a map of another floor, or shifted).
 /// Only while compensating: the memory learns the error its own correction left.
 /// The map is indexed by place and direction of travel, not by the reference's phase: the skid
 /// belongs to the floor, so any path that returns to a place uses it and an unseen place has

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The reference camera of the vision targets (issue 20): a 640×480 camera 2.5 m above the
+/// The reference camera of the vision targets: a 640×480 camera 2.5 m above the
 /// 2 × 1.5 m field (floor origin at its centre), with the mild distortion and the ~1.5° tilt of a
 /// real mount — unlike the configuration's default camera (VisionParams, CameraIntrinsics), which
 /// looks exactly straight down through an ideal lens. The tests, the accuracy and speed benchmarks
