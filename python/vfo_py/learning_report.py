@@ -19,20 +19,105 @@ def _base_config() -> Any:
     return getattr(config, "recommended", config.defaults)()
 
 
+LEARNING_LAPS = 3  # the issue's "after 3 laps of learning"
+
+
+def laps(trace: Any) -> np.ndarray:
+    """Per frame, the lap of the reference it lies in (0 from t = 0): the reference heading's turns
+    since t = 0, so a circle driven either way or at any speed counts its own laps; -1 before t = 0.
+    A path whose heading does not accumulate (a lemniscate, a line) is one lap."""
+    t = np.asarray(trace["t"])
+    heading = np.unwrap(np.asarray(trace["q_ref"])[:, 0])
+    start = int(np.searchsorted(t, 0.0, side="left"))
+    if start >= len(t):
+        return np.full(len(t), -1)
+    turns = np.floor(np.abs(heading - heading[start]) / (2.0 * np.pi)).astype(int)
+    return np.where(t >= 0.0, turns, -1)
+
+
+def per_lap_rms(trace: Any) -> list[tuple[int, float, float]]:
+    """(lap, time of its middle [s], RMS ‖e*‖ over its compensator-ON frames [m]) for every complete
+    lap (the trace's last lap, cut by its end, left out) that is at least half ON."""
+    lap, t, e, on = laps(trace), np.asarray(trace["t"]), np.asarray(trace["e_norm"]), np.asarray(trace["compensation"])
+    out = []
+    for k in range(int(lap.max()) if lap.size else 0):
+        in_lap = lap == k
+        m = in_lap & on
+        if m.sum() >= 0.5 * in_lap.sum() > 0:
+            out.append((k, float(t[in_lap].mean()), float(np.sqrt(np.mean(e[m] ** 2)))))
+    return out
+
+
+def rms_after_learning_laps(trace: Any, n: int = LEARNING_LAPS) -> float:
+    """Steady-state RMS ‖e*‖ ON (the figure of _figures) once the memory has had ``n`` laps ON to learn:
+    the ON frames of the steady window from the ``n``-th complete ON lap on [m]. NaN if none."""
+    lap, on = laps(trace), np.asarray(trace["compensation"]) & (np.asarray(trace["t"]) >= 0.0)
+    on_laps = np.unique(lap[on])
+    # Laps entirely ON (the lap of a switch is partly OFF), in order: learning counts those.
+    full = [k for k in on_laps if np.all(on[lap == k])]
+    if len(full) <= n:
+        return float("nan")
+    use = metrics.window_mask(trace, settle=STEADY_SETTLE) & on & (lap >= full[n])
+    e = np.asarray(trace["e_norm"])[use]
+    return float(np.sqrt(np.mean(e ** 2))) if e.size else float("nan")
+
+
 def _figures(trace: Any) -> dict[str, float]:
     steady = metrics.on_off(trace, settle=STEADY_SETTLE)
     whole = metrics.on_off(trace, settle=0.0)
-    return {"steady_on": steady["rms_on"], "ratio_on_off": whole["rms_on"] / whole["rms_off"]}
+    return {"steady_on": steady["rms_on"], "ratio_on_off": whole["rms_on"] / whole["rms_off"],
+            "after_laps": rms_after_learning_laps(trace)}
 
 
-def learned_map(ground: str, seed: int, path: Path) -> tuple[dict[str, float], dict[str, float], dict[str, Any]]:
-    """Table 1 on ``ground`` without and with learning; the map the second run learned (arrays())."""
-    off = _figures(experiment.run(config=_base_config(), ground=ground, seed=seed))
+def learned_map(ground: str, seed: int, path: Path) -> tuple[dict[str, float], dict[str, float], dict[str, Any],
+                                                           tuple[Any, Any]]:
+    """Table 1 on ``ground`` without and with learning; the map the second run learned (arrays());
+    the two traces."""
+    off_trace = experiment.run(config=_base_config(), ground=ground, seed=seed)
     on_trace = experiment.run(config=_base_config(), ground=ground, seed=seed,
                               overrides={"learning.enabled": True, "learning.save_file": str(path)})
     params = _core.LearningParams(enabled=True, map_file=str(path))
     arrays = _core.SkidMemory(params, 0.0, 0.0).arrays()
-    return off, _figures(on_trace), arrays
+    return _figures(off_trace), _figures(on_trace), arrays, (off_trace, on_trace)
+
+
+def laps_figure(traces: Mapping[str, tuple[Any, Any]], out: Path) -> Path:
+    """RMS ‖e*‖ per lap of the compensator-ON frames, learning off and on, one panel per ground; the
+    ON intervals shaded (the memory learns and feeds only while the compensator is ON)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(traces), figsize=(4.2 * len(traces), 3.6), constrained_layout=True,
+                             squeeze=False)
+    for ax, (ground, (off, on)) in zip(axes[0], traces.items()):
+        for iv in metrics.intervals(on):
+            if iv.compensation:
+                ax.axvspan(iv.start, iv.end, color="0.92", lw=0)
+        for trace, label, style in ((off, "observer alone", "o-"), (on, "with the skid memory", "s-")):
+            rows = per_lap_rms(trace)
+            # One line per ON interval (no line across the OFF gap).
+            first = True
+            for iv in metrics.intervals(trace):
+                if not iv.compensation:
+                    continue
+                pts = [(tm, 1e3 * r) for _, tm, r in rows if iv.start <= tm < iv.end]
+                if pts:
+                    xs, ys = zip(*pts)
+                    ax.plot(xs, ys, style, ms=3.5, lw=1.0, color="C0" if off is trace else "C3",
+                            label=label if first else None)
+                    first = False
+        ax.set_title(f"ground {ground}: RMS ‖e*‖ per lap, compensator ON", fontsize=10)
+        ax.set_xlabel("t [s] (shaded: compensator ON)")
+        ax.set_ylabel("RMS ‖e*‖ over the lap [mm]")
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
 
 
 def map_figure(arrays: Mapping[str, Any], ground: str, out: Path) -> Path:
@@ -76,12 +161,13 @@ def map_figure(arrays: Mapping[str, Any], ground: str, out: Path) -> Path:
 
 def learning_section(results: Path, *, grounds: tuple[str, ...] = ("A", "B", "C"), seed: int = 1,
                      map_ground: str = "C") -> str:
-    """Markdown of the learning section; writes its figure into ``results``."""
-    rows, arrays = [], None
+    """Markdown of the learning section; writes its figures into ``results``."""
+    rows, arrays, traces = [], None, {}
     with tempfile.TemporaryDirectory() as tmp:
         for g in grounds:
-            off, on, a = learned_map(g, seed, Path(tmp) / f"skid_map_{g}.txt")
+            off, on, a, pair = learned_map(g, seed, Path(tmp) / f"skid_map_{g}.txt")
             rows.append((g, off, on))
+            traces[g] = pair
             if g == map_ground:
                 arrays = a
     lines = [
@@ -89,16 +175,23 @@ def learning_section(results: Path, *, grounds: tuple[str, ...] = ("A", "B", "C"
         "",
         "The recommended configuration with the skid memory off and on (`learning.enabled = true`, "
         f"its defaults), Table 1, vision seed {seed}. Steady-state RMS ON: ‖e*‖ with the compensator "
-        f"ON, {STEADY_SETTLE:g} s after each switch left out; ratio_on_off = RMS ON / RMS OFF over the "
-        "whole intervals (lower is better). The memory learns from the start of the warm-up.",
+        f"ON, {STEADY_SETTLE:g} s after each switch left out; the same after {LEARNING_LAPS} laps of learning: "
+        f"from the {LEARNING_LAPS + 1}th complete lap ON on (the memory learns and feeds only while the "
+        "compensator is ON: from 20 s); ratio_on_off = RMS ON / RMS OFF over the whole intervals (lower "
+        "is better). Learning is on from the start of the warm-up.",
         "",
-        "| ground | steady RMS ON, off [mm] | steady RMS ON, learning [mm] | ratio_on_off, off | "
-        "ratio_on_off, learning |",
-        "|---|---:|---:|---:|---:|",
+        "| ground | steady RMS ON, off [mm] | steady RMS ON, learning [mm] | "
+        f"after {LEARNING_LAPS} laps of learning [mm] | ratio_on_off, off | ratio_on_off, learning |",
+        "|---|---:|---:|---:|---:|---:|",
     ]
     for g, off, on in rows:
         lines.append(f"| {g} | {1e3 * off['steady_on']:.2f} | {1e3 * on['steady_on']:.2f} | "
-                     f"{off['ratio_on_off']:.3f} | {on['ratio_on_off']:.3f} |")
+                     f"{1e3 * on['after_laps']:.2f} | {off['ratio_on_off']:.3f} | {on['ratio_on_off']:.3f} |")
+    laps_fig = laps_figure(traces, results / "fig_learning_laps.png")
+    lines += ["", "RMS ‖e*‖ per lap of the reference (the laps at least half ON): the memory learns over its "
+              "first laps ON and keeps what it learned over the OFF interval; the first lap after each "
+              "switch holds the loop's own transient.", "",
+              f"![RMS per lap]({laps_fig.name})"]
     if arrays is not None:
         fig = map_figure(arrays, map_ground, results / "fig_learning_map.png")
         lines += ["", f"The map learned on {map_ground} (right) beside the plant's friction field (left):", "",

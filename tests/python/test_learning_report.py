@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 
 import numpy as np
+import pytest
 
 from vfo_py import _core, learning_report
 
@@ -23,9 +24,56 @@ def test_friction_factor_uniform_is_one_and_patchy_varies():
 
 def test_learning_section_on_c(tmp_path):
     text = learning_report.learning_section(tmp_path, grounds=("C",))
-    row = re.search(r"^\| C \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \|$", text, re.M)
+    row = re.search(r"^\| C \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \|$", text, re.M)
     assert row, text
-    steady_off, steady_on, ratio_off, ratio_on = map(float, row.groups())
+    steady_off, steady_on, after_laps, ratio_off, ratio_on = map(float, row.groups())
     assert steady_on < 0.8 * steady_off  # the memory learns C's patches
+    assert after_laps < steady_on  # and what is left after its first laps is less again
     assert ratio_on < ratio_off
     assert (tmp_path / "fig_learning_map.png").stat().st_size > 10_000
+    assert (tmp_path / "fig_learning_laps.png").stat().st_size > 10_000
+    assert "fig_learning_laps.png" in text and "fig_learning_map.png" in text
+
+
+LAP = 2.03  # [s] the synthetic reference's lap, not a multiple of the frame period
+
+
+def _circling_trace(direction: float) -> dict[str, np.ndarray]:
+    """A Table 1 schedule on a reference that turns once every LAP s (either way) from its first frame
+    at t >= 0 (t = 1/128 s); ‖e*‖ = that lap's index [mm]."""
+    t = (np.arange(-10 * 64, 80 * 64) + 0.5) / 64.0  # 64 Hz
+    heading = direction * 2.0 * np.pi * t / LAP
+    q_ref = np.column_stack([heading, np.cos(heading), np.sin(heading)])
+    on = ((t >= 20) & (t < 40)) | ((t >= 60) & (t < 80))
+    lap = np.where(t >= 0, np.floor((t - 1.0 / 128) / LAP), -1)
+    return {"t": t, "q_ref": q_ref, "compensation": on, "e_norm": 1e-3 * np.maximum(lap, 0), "lap": lap}
+
+
+def test_laps_count_the_turns_of_the_reference_heading_either_way():
+    for direction in (1.0, -1.0):
+        trace = _circling_trace(direction)
+        phase = (trace["t"] - 1.0 / 128) / LAP
+        away = np.abs(phase - np.round(phase)) > 1e-6  # frames not on a lap's boundary
+        np.testing.assert_array_equal(learning_report.laps(trace)[away], trace["lap"][away])
+
+
+def test_per_lap_rms_keeps_the_complete_laps_that_are_at_least_half_on():
+    rows = learning_report.per_lap_rms(_circling_trace(1.0))
+    # Lap k spans [1/128 + k LAP, 1/128 + (k + 1) LAP): lap 9 is 15 % ON, 10-18 ON, 19 70 % ON; lap 29 is
+    # 45 % ON, 30-38 ON; lap 39 is cut by the trace's end.
+    assert [k for k, _, _ in rows] == [*range(10, 20), *range(30, 39)]
+    for k, middle, rms in rows:
+        assert rms == pytest.approx(1e-3 * k)
+        assert middle == pytest.approx(1.0 / 128 + (k + 0.5) * LAP, abs=0.01)
+
+
+def test_rms_after_learning_laps_leaves_out_the_first_laps_on_and_the_settle_window():
+    trace = _circling_trace(1.0)
+    t = trace["t"]
+    # The laps entirely ON are 10-18 and 30-38; after 3 of them: from lap 13 (t = 1/128 + 13 LAP) on.
+    # The steady window leaves out 2 s after each switch: t in [13 LAP, 40) and [62, 80).
+    use = ((t >= 1.0 / 128 + 13 * LAP) & (t < 40)) | ((t >= 62) & (t < 80))
+    expected = np.sqrt(np.mean(trace["e_norm"][use] ** 2))
+    assert learning_report.rms_after_learning_laps(trace, 3) == pytest.approx(expected, rel=1e-12)
+    # A run too short for the laps asked for has no figure.
+    assert np.isnan(learning_report.rms_after_learning_laps(trace, 100))
