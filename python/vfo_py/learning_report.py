@@ -194,8 +194,10 @@ def learning_section(results: Path, *, grounds: tuple[str, ...] = ("A", "B", "C"
               f"![RMS per lap]({laps_fig.name})"]
     if arrays is not None:
         fig = map_figure(arrays, map_ground, results / "fig_learning_map.png")
-        lines += ["", f"The map learned on {map_ground} (right) beside the plant's friction field (left):", "",
-                  f"![learned skid map]({fig.name})"]
+        lines += ["", f"The map learned on {map_ground} (right) beside the plant's friction field (left). Where the "
+                  "path crosses a low-grip patch and the wheels slide (skid angle above `learning.sliding_angle`), "
+                  "and over half the Q window (`learning.q_length`) before it, the memory learns nothing: the gap "
+                  "in the map; what is left of the error on a patchy floor sits there.", "", f"![learned skid map]({fig.name})"]
     return "\n".join(lines) + "\n"
 
 
