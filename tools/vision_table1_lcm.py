@@ -39,7 +39,7 @@ URL = netns.URL_LOCAL
 URL_RX = URL + netns.RECV_BUF
 ESTIMATORS = ("paper", "observer")
 MODES = ("noise_model", "rendered")
-TOLERANCE = 0.10  # the target: rendered ratio_on_off within 10 % of the noise model's
+TOLERANCE = 0.10  # the target: rendered ratio_on_off within 10 % of the noise model's
 
 
 def config_text(*, estimator: str, warmup: float | None, duration: float | None,

@@ -1,4 +1,4 @@
-// The "no wrong pose" figure over many frames: the paper's circle (r = 0.3 m, 0.93 m/s,
+// The vision system's "no wrong pose" figure over many frames: the paper's circle (r = 0.3 m, 0.93 m/s,
 // 5 ms exposure, 64 Hz) at places over the field, with reflections, a fourth LED-like blob,
 // occluders and dropped frames. Prints the frames delivered, the valid frames more than 5 mm off
 // (must be 0), the share of unoccluded frames that are valid (≥ 99.9 %; a reflection spot that

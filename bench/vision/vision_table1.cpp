@@ -1,4 +1,4 @@
-// The end-to-end figure without the transport: the paper's Table 1 experiment (ground A,
+// The vision system's end-to-end figure without the transport: the paper's Table 1 experiment (ground A,
 // the circle, compensator ON/OFF every 20 s) with the pose of every frame taken from a rendered
 // 640×480 image by the led3 detector, against the same experiment on the noise model
 // (VisionSensor). Prints both runs' ratio_on_off (RMS true ‖e*‖ ON / OFF over t ≥ 0, lower is

@@ -11,7 +11,7 @@ import numpy as np
 
 from vfo_py import _core, config, experiment, metrics
 
-STEADY_SETTLE = 2.0  # [s] the issue's steady-state window: 2 s after each switch left out
+STEADY_SETTLE = 2.0  # [s] the steady-state window: the loop's transient after each switch left out
 
 
 def _base_config() -> Any:
@@ -19,7 +19,7 @@ def _base_config() -> Any:
     return getattr(config, "recommended", config.defaults)()
 
 
-LEARNING_LAPS = 3  # the issue's "after 3 laps of learning"
+LEARNING_LAPS = 3  # laps ON the memory learns before the "after learning" figure counts
 
 
 def laps(trace: Any) -> np.ndarray:
@@ -48,13 +48,16 @@ def per_lap_rms(trace: Any) -> list[tuple[int, float, float]]:
     return out
 
 
-def rms_after_learning_laps(trace: Any, n: int = LEARNING_LAPS) -> float:
-    """Steady-state RMS ‖e*‖ ON (the figure of _figures) once the memory has had ``n`` laps ON to learn:
-    the ON frames of the steady window from the ``n``-th complete ON lap on [m]. NaN if none."""
+def rms_after_learning_laps(trace: Any, *, n: int = LEARNING_LAPS) -> float:
+    """Steady-state RMS ‖e*‖ ON (the figure of _figures) once the memory has had ``n`` complete laps ON
+    to learn: the ON frames of the steady window from the (n + 1)-th complete, entirely ON lap on [m].
+    NaN if the run has no such lap."""
     lap, on = laps(trace), np.asarray(trace["compensation"]) & (np.asarray(trace["t"]) >= 0.0)
     on_laps = np.unique(lap[on])
-    # Laps entirely ON (the lap of a switch is partly OFF), in order: learning counts those.
-    full = [k for k in on_laps if np.all(on[lap == k])]
+    # Laps entirely ON (the lap of a switch is partly OFF) and complete (not the last, cut by the
+    # trace's end), in order: learning counts those.
+    last = lap.max() if lap.size else -1
+    full = [k for k in on_laps if k < last and np.all(on[lap == k])]
     if len(full) <= n:
         return float("nan")
     use = metrics.window_mask(trace, settle=STEADY_SETTLE) & on & (lap >= full[n])
@@ -113,7 +116,8 @@ def laps_figure(traces: Mapping[str, tuple[Any, Any]], out: Path) -> Path:
         ax.set_ylabel("RMS ‖e*‖ over the lap [mm]")
         ax.set_ylim(bottom=0)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        if ax.lines:  # a path whose heading does not accumulate has no laps to draw
+            ax.legend(fontsize=8)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -170,23 +174,26 @@ def learning_section(results: Path, *, grounds: tuple[str, ...] = ("A", "B", "C"
             traces[g] = pair
             if g == map_ground:
                 arrays = a
+    ordinal = {1: "2nd", 2: "3rd"}.get(LEARNING_LAPS, f"{LEARNING_LAPS + 1}th")
     lines = [
         "## Learning the skid along the repeated path (`[learning]`)",
         "",
         "The recommended configuration with the skid memory off and on (`learning.enabled = true`, "
         f"its defaults), Table 1, vision seed {seed}. Steady-state RMS ON: ‖e*‖ with the compensator "
-        f"ON, {STEADY_SETTLE:g} s after each switch left out; the same after {LEARNING_LAPS} laps of learning: "
-        f"from the {LEARNING_LAPS + 1}th complete lap ON on (the memory learns and feeds only while the "
-        "compensator is ON: from 20 s); ratio_on_off = RMS ON / RMS OFF over the whole intervals (lower "
-        "is better). Learning is on from the start of the warm-up.",
+        f"ON, {STEADY_SETTLE:g} s after each switch left out; after {LEARNING_LAPS} laps: the same from the "
+        f"{ordinal} complete lap ON on (the memory learns and feeds only while the compensator is ON, from "
+        "the first switch on; `learning.enabled` holds from the start of the warm-up); ratio_on_off = RMS ON "
+        "/ RMS OFF over the whole intervals (lower is better).",
         "",
         "| ground | steady RMS ON, off [mm] | steady RMS ON, learning [mm] | "
-        f"after {LEARNING_LAPS} laps of learning [mm] | ratio_on_off, off | ratio_on_off, learning |",
-        "|---|---:|---:|---:|---:|---:|",
+        f"after {LEARNING_LAPS} laps, off [mm] | after {LEARNING_LAPS} laps, learning [mm] | ratio_on_off, off | "
+        "ratio_on_off, learning |",
+        "|---|---:|---:|---:|---:|---:|---:|",
     ]
     for g, off, on in rows:
         lines.append(f"| {g} | {1e3 * off['steady_on']:.2f} | {1e3 * on['steady_on']:.2f} | "
-                     f"{1e3 * on['after_laps']:.2f} | {off['ratio_on_off']:.3f} | {on['ratio_on_off']:.3f} |")
+                     f"{1e3 * off['after_laps']:.2f} | {1e3 * on['after_laps']:.2f} | "
+                     f"{off['ratio_on_off']:.3f} | {on['ratio_on_off']:.3f} |")
     laps_fig = laps_figure(traces, results / "fig_learning_laps.png")
     lines += ["", "RMS ‖e*‖ per lap of the reference (the laps at least half ON): the memory learns over its "
               "first laps ON and keeps what it learned over the OFF interval; the first lap after each "
@@ -197,7 +204,8 @@ def learning_section(results: Path, *, grounds: tuple[str, ...] = ("A", "B", "C"
         lines += ["", f"The map learned on {map_ground} (right) beside the plant's friction field (left). Where the "
                   "path crosses a low-grip patch and the wheels slide (skid angle above `learning.sliding_angle`), "
                   "and over half the Q window (`learning.q_length`) before it, the memory learns nothing: the gap "
-                  "in the map; what is left of the error on a patchy floor sits there.", "", f"![learned skid map]({fig.name})"]
+                  "in the map, where much of what is left of the error on a patchy floor sits (with the loop's "
+                  "recovery after it).", "", f"![learned skid map]({fig.name})"]
     return "\n".join(lines) + "\n"
 
 

@@ -6,7 +6,7 @@ The camera is the configuration's default (640×480, 2.5 m straight above the 2 
 tag36h11). The accuracy map places the robot, still, on a grid over the field (two headings per
 place, a few noise realisations each) and compares the detected pose with the true one: per place
 the |bias| of the position (norm of the mean error) and its spread (σ per axis), and over all
-frames the heading's σ — the figures the issue's targets name (σ ≤ 0.5 mm, ≤ 0.003 rad, |bias| ≤
+frames the heading's σ — the figures the vision targets name (σ ≤ 0.5 mm, ≤ 0.003 rad, |bias| ≤
 0.5 mm anywhere).
 """
 

@@ -24,11 +24,13 @@ def test_friction_factor_uniform_is_one_and_patchy_varies():
 
 def test_learning_section_on_c(tmp_path):
     text = learning_report.learning_section(tmp_path, grounds=("C",))
-    row = re.search(r"^\| C \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \|$", text, re.M)
+    row = re.search(r"^\| C \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \|$",
+                    text, re.M)
     assert row, text
-    steady_off, steady_on, after_laps, ratio_off, ratio_on = map(float, row.groups())
+    steady_off, steady_on, after_off, after_on, ratio_off, ratio_on = map(float, row.groups())
     assert steady_on < 0.8 * steady_off  # the memory learns C's patches
-    assert after_laps < steady_on  # and what is left after its first laps is less again
+    assert after_on < steady_on  # and what is left after its first laps is less again
+    assert after_on < 0.8 * after_off
     assert ratio_on < ratio_off
     assert (tmp_path / "fig_learning_map.png").stat().st_size > 10_000
     assert (tmp_path / "fig_learning_laps.png").stat().st_size > 10_000
@@ -40,13 +42,14 @@ LAP = 2.03  # [s] the synthetic reference's lap, not a multiple of the frame per
 
 def _circling_trace(direction: float) -> dict[str, np.ndarray]:
     """A Table 1 schedule on a reference that turns once every LAP s (either way) from its first frame
-    at t >= 0 (t = 1/128 s); ‖e*‖ = that lap's index [mm]."""
+    at t >= 0 (t = 1/128 s); ‖e*‖ = that lap's index [mm] while ON, 1 m while OFF (never to be counted)."""
     t = (np.arange(-10 * 64, 80 * 64) + 0.5) / 64.0  # 64 Hz
     heading = direction * 2.0 * np.pi * t / LAP
     q_ref = np.column_stack([heading, np.cos(heading), np.sin(heading)])
     on = ((t >= 20) & (t < 40)) | ((t >= 60) & (t < 80))
     lap = np.where(t >= 0, np.floor((t - 1.0 / 128) / LAP), -1)
-    return {"t": t, "q_ref": q_ref, "compensation": on, "e_norm": 1e-3 * np.maximum(lap, 0), "lap": lap}
+    e_norm = np.where(on, 1e-3 * np.maximum(lap, 0), 1.0)
+    return {"t": t, "q_ref": q_ref, "compensation": on, "e_norm": e_norm, "lap": lap}
 
 
 def test_laps_count_the_turns_of_the_reference_heading_either_way():
@@ -74,6 +77,20 @@ def test_rms_after_learning_laps_leaves_out_the_first_laps_on_and_the_settle_win
     # The steady window leaves out 2 s after each switch: t in [13 LAP, 40) and [62, 80).
     use = ((t >= 1.0 / 128 + 13 * LAP) & (t < 40)) | ((t >= 62) & (t < 80))
     expected = np.sqrt(np.mean(trace["e_norm"][use] ** 2))
-    assert learning_report.rms_after_learning_laps(trace, 3) == pytest.approx(expected, rel=1e-12)
-    # A run too short for the laps asked for has no figure.
-    assert np.isnan(learning_report.rms_after_learning_laps(trace, 100))
+    assert learning_report.rms_after_learning_laps(trace, n=3) == pytest.approx(expected, rel=1e-12)
+    # 18 complete laps entirely ON (the last lap, 39, is cut by the trace's end): after 17 of them, lap 38
+    # on; after 18, no figure.
+    use = (t >= 1.0 / 128 + 38 * LAP) & (t < 80)
+    last = np.sqrt(np.mean(trace["e_norm"][use] ** 2))
+    assert learning_report.rms_after_learning_laps(trace, n=17) == pytest.approx(last, rel=1e-12)
+    assert np.isnan(learning_report.rms_after_learning_laps(trace, n=18))
+
+
+def test_a_path_whose_heading_does_not_accumulate_is_one_lap_and_draws_an_empty_panel(tmp_path):
+    trace = _circling_trace(1.0)
+    trace["q_ref"][:, 0] = 0.5 * np.sin(trace["t"])  # a heading that swings, as a lemniscate's
+    assert set(learning_report.laps(trace)[trace["t"] >= 0]) == {0}
+    assert learning_report.per_lap_rms(trace) == []
+    assert np.isnan(learning_report.rms_after_learning_laps(trace))
+    out = learning_report.laps_figure({"L": (trace, trace)}, tmp_path / "laps.png")  # no warning raised
+    assert out.stat().st_size > 1_000

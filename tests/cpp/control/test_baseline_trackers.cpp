@@ -97,7 +97,7 @@ TEST(BaselineTrackers, ConvergeBackwardWhereTheLawAllows) {
   }
 }
 
-// The constant skid v_s* = (0.05, −0.08) m/s, ω_s = 0.3 rad/s known exactly: the
+// The constant skid v_s* = (0.05, −0.08) m/s, ω_s = 0.3 rad/s known exactly: the
 // skid-corrected reference cuts each law's error at least tenfold, and (exact estimate) leaves a
 // few mm: the zero-order hold over T = 1/64 s under skid (the loop's half-step prediction removes
 // most of it).

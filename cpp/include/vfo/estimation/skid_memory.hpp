@@ -6,13 +6,15 @@
 /// (Bristow, Tharayil & Alleyne, "A survey of iterative learning control", IEEE Control Systems
 /// Magazine 26(3), 2006), u the correction added to the observer's skid estimate at place p. Along a
 /// repeated path it learns, per place, the skid the compensation missed there and feeds it ahead of
-/// time. Why each part (the measurements behind each: docs/skid_memory.md):
+/// time. Why each part (the measurements behind them: docs/skid_memory.md):
 ///  - ILC of the error, not a map of the skid: the skid of model (2), q̇ − G(q)u, holds the plant's
 ///    answer to the command, so feeding it back is a feedback on u, with no useful fixed point where
 ///    the grip saturates;
-///  - L, the inverse of the loop's first-order error model ė = −kp e + (fed skid − true skid): the
-///    miss −(ė + kp e) comes from the measured pose error e = reference − pose alone, whatever the
-///    estimator, and needs no plant model; γ = learning_gain;
+///  - L, the inverse of the loop's first-order error model ė = −kp e + (fed skid − true skid), kp the
+///    VFO law's position gain: the miss −(ė + kp e) comes from the measured pose error e = reference −
+///    pose alone, whatever the estimator, and needs no plant model; γ = learning_gain (< 1 by design,
+///    not by a bound) and the blend of a pass into the place's weight make a pass correct a part of
+///    the miss, so the lap-to-lap map is a contraction;
 ///  - Q, a spatial low-pass (the miss averaged over q_length of path, then spread on the grid's
 ///    trilinear kernel), and a real leak (forgetting, and the weight cap memory_passes): without
 ///    them ILC learns the error the loop cannot follow, and the noise along directions the error
