@@ -48,5 +48,18 @@ void BM_TrackingLoop_step_recommended_learning(benchmark::State& state) {
 
 BENCHMARK(BM_TrackingLoop_step_recommended_learning);
 
+// The same with the option that learns a little where the wheels slide, with a phase lead
+// (README, "Learning a repeated path").
+void BM_TrackingLoop_step_recommended_learning_lead(benchmark::State& state) {
+  static const std::vector<char> comp = paper_compensation();
+  TrackingLoopParams params = default_experiment_config().experiment.loop;
+  params.learning.enabled = true;
+  params.learning.slide_weight = 0.05;
+  params.learning.lead = 0.05;
+  run_tracking_loop(state, params, comp, kWarmPasses);
+}
+
+BENCHMARK(BM_TrackingLoop_step_recommended_learning_lead);
+
 }  // namespace
 }  // namespace vfo::bench

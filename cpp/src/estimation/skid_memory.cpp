@@ -37,6 +37,7 @@ void validate(const LearningParams& p) {
   require_in_range("LearningParams.forgetting", p.forgetting, 0.0, 0.999);
   require_in_range("LearningParams.smoothing_window", p.smoothing_window, 1e-3, 1.0);
   require_in_range("LearningParams.sliding_angle", p.sliding_angle, 1e-3, 1.5);
+  require_in_range("LearningParams.slide_weight", p.slide_weight, 0.0, 1.0);
   require_in_range("LearningParams.pass_gap", p.pass_gap, 0.0, 1e3);
   require_in_range("LearningParams.settle", p.settle, 0.0, 1e3);
   require_in_range("LearningParams.distrust", p.distrust, 0.0, 1e3);

@@ -305,7 +305,10 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
                        std::exp(-p.distrust * std::min(opposition, 2.0) * learned.distance / memory_.cell_size()));
     }
   }
-  if (!(learned.grip > 0.0) || slid_ahead) return;
+  // Where the wheels slide, or a slide lies ahead within the window, a frame learns with
+  // slide_weight at most (0 by default: nothing).
+  const double weight = std::max(slid_ahead ? 0.0 : learned.grip, p.slide_weight);
+  if (!(weight > 0.0)) return;
   // u_{k+1} = Q (u_k + L e_k): the memory's value here, leaked, plus the gain times the miss.
   // u_k is the memory's own value at this place times its confidence (the law reads it `lead`
   // further on: the phase lead of the input, not of the update; a faded place relearns from what
@@ -313,18 +316,22 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   // frame: that was read at the predicted pose, a horizon further along, and learning from it
   // would move the learned pattern back along the path by that much every pass.
   const Eigen::Vector2d target = (1.0 - p.forgetting) * m.confidence * previous + p.learning_gain * missed;
-  memory_.update(place, target, learned.distance, odometer_, learned.grip);
+  memory_.update(place, target, learned.distance, odometer_, weight);
 }
 
-void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used, double horizon,
+void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used,
                                 const ReferenceSample& now, SkidSlip& slip) noexcept {
   const LearningParams& p = params_.learning;
   if (measured != nullptr) learn(*measured);
   // The correction at the pose where the law's command will act, `lead` further along the
-  // reference, and its rate along the reference's motion there (fed as v̇_s with the estimator's own).
-  const ReferenceSample there = p.lead > 0.0 ? trajectory_->sample(status_.tau + horizon + p.lead) : now;
-  const Eigen::Vector3d at = p.lead > 0.0 ? Eigen::Vector3d(pose_used + (there.pose() - now.pose())) : pose_used;
-  const Eigen::Vector3d motion(there.u1, there.dx, there.dy);
+  // reference (its second-order expansion at `now`), and its rate along the reference's motion
+  // there (fed as v̇_s with the estimator's own).
+  const double lead = p.lead;
+  const Eigen::Vector3d at =
+      lead > 0.0 ? Eigen::Vector3d(pose_used + Eigen::Vector3d(lead * now.u1, lead * (now.dx + 0.5 * lead * now.ddx),
+                                                               lead * (now.dy + 0.5 * lead * now.ddy)))
+                 : pose_used;
+  const Eigen::Vector3d motion(now.u1, now.dx + lead * now.ddx, now.dy + lead * now.ddy);
   SkidMemory::Place place;
   const SkidMemorySample m = memory_.locate(at, place) ? memory_.query(place, odometer_, compensation_ ? &motion : nullptr) : SkidMemorySample{};
   status_.memory_confidence = m.confidence;
@@ -386,11 +393,11 @@ void TrackingLoop::run_control(double t, const Eigen::Vector3d& pose,
   if (horizon > 0.0) {
     status_.pose_used = predict_pose(history_, t, pose, horizon, status_.skid_slip, compensation_, slip);
     const ReferenceSample ahead = trajectory_->sample(status_.tau + horizon);
-    if (learning_) apply_memory(measured, status_.pose_used, horizon, ahead, slip);
+    if (learning_) apply_memory(measured, status_.pose_used, ahead, slip);
     status_.control = tracker_.compute(ahead, status_.pose_used, slip);
   } else {
     status_.pose_used = pose;
-    if (learning_) apply_memory(measured, pose, 0.0, status_.reference, slip);
+    if (learning_) apply_memory(measured, pose, status_.reference, slip);
     status_.control = tracker_.compute(status_.reference, pose, slip);
   }
   status_.command = wheels_.to_wheels(status_.control.u1, status_.control.u2);

@@ -1316,12 +1316,12 @@ class LearningParams:
     """
     Spatial skid memory ([learning], off by default).
     """
-    _fields: typing.ClassVar[tuple] = ('enabled', 'cell_size', 'extent', 'heading_bins', 'lead', 'learning_gain', 'q_length', 'forgetting', 'smoothing_window', 'sliding_angle', 'pass_gap', 'settle', 'distrust', 'memory_passes', 'confident_passes', 'max_share', 'max_correction', 'map_file', 'save_file')
+    _fields: typing.ClassVar[tuple] = ('enabled', 'cell_size', 'extent', 'heading_bins', 'lead', 'learning_gain', 'q_length', 'forgetting', 'smoothing_window', 'sliding_angle', 'slide_weight', 'pass_gap', 'settle', 'distrust', 'memory_passes', 'confident_passes', 'max_share', 'max_correction', 'map_file', 'save_file')
     def __copy__(self) -> LearningParams:
         ...
     def __deepcopy__(self, memo: dict) -> LearningParams:
         ...
-    def __init__(self, *, enabled: bool = ..., cell_size: float = ..., extent: float = ..., heading_bins: int = ..., lead: float = ..., learning_gain: float = ..., q_length: float = ..., forgetting: float = ..., smoothing_window: float = ..., sliding_angle: float = ..., pass_gap: float = ..., settle: float = ..., distrust: float = ..., memory_passes: float = ..., confident_passes: float = ..., max_share: float = ..., max_correction: float = ..., map_file: str = ..., save_file: str = ...) -> None:
+    def __init__(self, *, enabled: bool = ..., cell_size: float = ..., extent: float = ..., heading_bins: int = ..., lead: float = ..., learning_gain: float = ..., q_length: float = ..., forgetting: float = ..., smoothing_window: float = ..., sliding_angle: float = ..., slide_weight: float = ..., pass_gap: float = ..., settle: float = ..., distrust: float = ..., memory_passes: float = ..., confident_passes: float = ..., max_share: float = ..., max_correction: float = ..., map_file: str = ..., save_file: str = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1460,6 +1460,14 @@ class LearningParams:
         """
     @settle.setter
     def settle(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def slide_weight(self) -> float:
+        """
+        weight a frame still learns with where the wheels slide (0: nothing learned there; 0.05 with lead 0.05 s: docs/skid_memory.md); plausible range [0.0, 1.0] (in [0, 1] (the memory's own check))
+        """
+    @slide_weight.setter
+    def slide_weight(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sliding_angle(self) -> float:

@@ -184,6 +184,9 @@ template <typename V> void visit(V& v, LearningParams& p) {
   v("sliding_angle", p.sliding_angle, "rad",
     "skid angle measured after the fact beyond which a place learns nothing (the wheels slide)",
     closed(1e-3, 1.5, "an angle below π/2 (the memory's own check)"));
+  v("slide_weight", p.slide_weight, "-",
+    "weight a frame still learns with where the wheels slide (0: nothing learned there; 0.05 with lead 0.05 s: docs/skid_memory.md)",
+    closed(0.0, 1.0, "in [0, 1] (the memory's own check)"));
   v("pass_gap", p.pass_gap, "m", "path travelled away from a place after which its next visit is a new pass",
     closed(0.0, 1e3, "≥ 0 (the memory's own check)"));
   v("settle", p.settle, "s",

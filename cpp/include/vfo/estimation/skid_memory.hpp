@@ -72,7 +72,9 @@ struct LearningParams {
   double extent = 6.0;      ///< side of the square mapped region, centred on the reference's [m]
   int heading_bins = 8;     ///< heading bins over 2π (the skid depends on the direction of travel)
   /// ILC phase lead: the memory is read this much further along the reference than the instant
-  /// the law's command acts [s] (≈ the loop's response time to a change of the fed skid).
+  /// the law's command acts [s] (≈ the loop's response time to a change of the fed skid). The shift
+  /// is the reference's second-order expansion at that instant (no second sample per step; within
+  /// 0.2 mm of the sampled shift for 0.05 s on the paper's circle).
   double lead = 0.0;
   /// ILC learning gain γ: the share of the skid the compensation missed that a pass adds to the
   /// place's target [-] (the place's value moves about γ·(pass weight)/(W + pass weight) per pass).
@@ -89,6 +91,10 @@ struct LearningParams {
   /// Skid angle atan(|v_s^l| / |u2|) measured after the fact beyond which a place learns nothing
   /// (learning fades out between this angle and 1.5 times it) [rad].
   double sliding_angle = 0.3;
+  /// Weight ∈ [0, 1] a frame still learns with where the wheels slide or whose Q window holds a
+  /// slide ahead [-] (0: nothing learned there). With a phase lead (`lead` ≈ 0.05 s) a small weight
+  /// (0.05) learns to move the robot ahead of a low-grip patch (docs/skid_memory.md).
+  double slide_weight = 0.0;
   /// Path travelled away from a place after which the next visit is a new pass [m].
   double pass_gap = 0.3;
   /// Time after the compensator is switched on (or the loop starts) before a Q window may begin

@@ -157,9 +157,9 @@ class TrackingLoop {
   double compensating_since_ = std::numeric_limits<double>::quiet_NaN();  // [s] start of this ON stretch
   /// ILC on the position error (skid_memory.hpp): learns at the frame q_length/2 back the error
   /// averaged about it, then adds the memory's correction at the coming pose to `slip` (the
-  /// estimate fed to the law at `pose_used`, `horizon` ahead of the frame; `now` the reference there).
-  void apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used, double horizon,
-                    const ReferenceSample& now, SkidSlip& slip) noexcept;
+  /// estimate fed to the law at `pose_used`, the law's horizon ahead of the frame; `now` the reference there).
+  void apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used, const ReferenceSample& now,
+                    SkidSlip& slip) noexcept;
   void learn(const Eigen::Vector3d& measured) noexcept;
   /// The measured frames of the last Q-filter window while compensating, numbered from the
   /// loop's reset (frame i in slot i mod kLearnedFrames).
