@@ -98,7 +98,8 @@ def laps_figure(traces: Mapping[str, tuple[Any, Any]], out: Path) -> Path:
         for iv in metrics.intervals(on):
             if iv.compensation:
                 ax.axvspan(iv.start, iv.end, color="0.92", lw=0)
-        for trace, label, style in ((off, "observer alone", "o-"), (on, "with the skid memory", "s-")):
+        for trace, label, style, colour in ((off, "observer alone", "o-", "C0"),
+                                            (on, "with the skid memory", "s-", "C3")):
             rows = per_lap_rms(trace)
             # One line per ON interval (no line across the OFF gap).
             first = True
@@ -108,8 +109,7 @@ def laps_figure(traces: Mapping[str, tuple[Any, Any]], out: Path) -> Path:
                 pts = [(tm, 1e3 * r) for _, tm, r in rows if iv.start <= tm < iv.end]
                 if pts:
                     xs, ys = zip(*pts)
-                    ax.plot(xs, ys, style, ms=3.5, lw=1.0, color="C0" if off is trace else "C3",
-                            label=label if first else None)
+                    ax.plot(xs, ys, style, ms=3.5, lw=1.0, color=colour, label=label if first else None)
                     first = False
         ax.set_title(f"ground {ground}: RMS ‖e*‖ per lap, compensator ON", fontsize=10)
         ax.set_xlabel("t [s] (shaded: compensator ON)")
