@@ -236,6 +236,50 @@ SkidMemorySample SkidMemory::query(const Place& c, double odometer, const Eigen:
   return out;
 }
 
+SkidMemorySample SkidMemory::settle(const Place& c, double odometer) noexcept {
+  SkidMemorySample out;
+  double w = 0.0, s0 = 0.0, s1 = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    Cell& cell = cells_[static_cast<std::size_t>(c.index[k])];
+    if (earlier_pass(cell, odometer)) commit(cell);
+    w += c.weight[k] * cell.w;
+    s0 += c.weight[k] * cell.s[0];
+    s1 += c.weight[k] * cell.s[1];
+  }
+  if (!(w > 1e-9)) return out;
+  const double inv_w = 1.0 / w;
+  out.value = Eigen::Vector2d(s0 * inv_w, s1 * inv_w);
+  out.confidence = params_.max_share * std::min(1.0, w * inv_confident_);
+  return out;
+}
+
+void SkidMemory::discount_update(const Place& c, double factor, const Eigen::Vector2d& value, double distance,
+                                 double odometer, double weight) noexcept {
+  const bool scaled = factor >= 0.0 && factor < 1.0;
+  const bool added = value.allFinite() && std::isfinite(distance) && distance > 0.0 && std::isfinite(odometer) &&
+                     weight > 0.0 && weight <= 1.0;
+  if (!scaled && !added) return;
+  const double dt = added ? std::min(distance / cell_, 1.0) * weight : 0.0;
+  for (int k = 0; k < 8; ++k) {
+    Cell& cell = cells_[static_cast<std::size_t>(c.index[k])];
+    if (earlier_pass(cell, odometer)) commit(cell);  // none after settle() at the same odometer
+    if (scaled) {
+      const double scale = 1.0 - (1.0 - factor) * c.weight[k];
+      cell.w *= scale;
+      cell.s[0] *= scale;
+      cell.s[1] *= scale;
+      if (cell.w < kNegligibleWeight) cell.w = cell.s[0] = cell.s[1] = 0.0;  // as discount()
+    }
+    const double w = c.weight[k] * dt;
+    if (w <= 0.0) continue;
+    cell.wp += w;
+    cell.sp[0] += w * value[0];
+    cell.sp[1] += w * value[1];
+    cell.mark = odometer;
+    cell.epoch = epoch_;
+  }
+}
+
 double SkidMemory::weight(int ix, int iy, int ih) const {
   Cell c = cell(ix, iy, ih);
   if (c.wp > 0.0) commit(c);

@@ -293,22 +293,21 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
                                -learned.sin_theta * missed_world[0] + learned.cos_theta * missed_world[1]);
   SkidMemory::Place place;
   if (!memory_.locate(learned.pose, place)) return;
-  const SkidMemorySample m = memory_.query(place, odometer_);
+  const SkidMemorySample m = memory_.settle(place, odometer_);
   const Eigen::Vector2d previous = m.confidence > 0.0 ? m.value : Eigen::Vector2d::Zero();
   // A place whose miss runs against what it learned (the correction fed there makes the error
   // worse) loses the weight of its earlier passes: its share fades, the next pass relearns it.
   const double stored = previous.squaredNorm();
+  double factor = 1.0;
   if (p.distrust > 0.0 && stored > 1e-8) {
     const double opposition = -missed.dot(previous) / stored;  // 1: the miss undoes all it stored
     if (opposition > 0.0) {
-      memory_.discount(place,
-                       std::exp(-p.distrust * std::min(opposition, 2.0) * learned.distance / memory_.cell_size()));
+      factor = std::exp(-p.distrust * std::min(opposition, 2.0) * learned.distance / memory_.cell_size());
     }
   }
   // Where the wheels slide, or a slide lies ahead within the window, a frame learns with
   // slide_weight at most (0 by default: nothing).
   const double weight = std::max(slid_ahead ? 0.0 : learned.grip, p.slide_weight);
-  if (!(weight > 0.0)) return;
   // u_{k+1} = Q (u_k + L e_k): the memory's value here, leaked, plus the gain times the miss.
   // u_k is the memory's own value at this place times its confidence (the law reads it `lead`
   // further on: the phase lead of the input, not of the update; a faded place relearns from what
@@ -316,7 +315,7 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   // frame: that was read at the predicted pose, a horizon further along, and learning from it
   // would move the learned pattern back along the path by that much every pass.
   const Eigen::Vector2d target = (1.0 - p.forgetting) * m.confidence * previous + p.learning_gain * missed;
-  memory_.update(place, target, learned.distance, odometer_, weight);
+  memory_.discount_update(place, factor, target, learned.distance, odometer_, weight);
 }
 
 void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Vector3d& pose_used,

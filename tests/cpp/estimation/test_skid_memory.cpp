@@ -236,5 +236,55 @@ TEST(SkidMemory, CommitAllEndsEveryPassAtOnce) {
   EXPECT_EQ(m.query(pose, odometer).value, now.value);
 }
 
+// The learning step's pair: settle() answers as query() does; discount_update() with factor 1 adds
+// as update() does (bit for bit); with a factor it discounts every earlier pass the corners hold,
+// the one just over (not yet joined) included, and leaves the pass under way alone.
+TEST(SkidMemory, SettleAndDiscountUpdateAreQueryDiscountAndUpdate) {
+  const Eigen::Vector3d pose(0.3, 0.1, -0.2);
+  const auto taught = [&](SkidMemory& m, double& odometer) {
+    for (int k = 0; k < 20; ++k) m.update(pose, Eigen::Vector2d(0.01, -0.05), 0.01, odometer += 0.01);
+    m.commit_all();
+    for (int k = 0; k < 20; ++k) m.update(pose, Eigen::Vector2d(0.03, 0.02), 0.01, odometer += 0.01);
+    odometer += 1.01 * on().pass_gap;  // that second pass is over, not joined yet
+  };
+  SkidMemory a(on(), 0.0, 0.0), b(on(), 0.0, 0.0);
+  double odo_a = 0.0, odo_b = 0.0;
+  taught(a, odo_a);
+  taught(b, odo_b);
+  SkidMemory::Place place;
+  ASSERT_TRUE(a.locate(pose, place));
+  const SkidMemorySample asked = a.query(place, odo_a);
+  const SkidMemorySample settled = b.settle(place, odo_b);
+  EXPECT_EQ(settled.value, asked.value);
+  EXPECT_EQ(settled.confidence, asked.confidence);
+  ASSERT_GT(asked.confidence, 0.0);
+  a.update(place, Eigen::Vector2d(-0.02, 0.07), 0.004, odo_a, 0.6);
+  b.discount_update(place, 1.0, Eigen::Vector2d(-0.02, 0.07), 0.004, odo_b, 0.6);
+  for (double later : {odo_a, odo_a + 1.01 * on().pass_gap}) {
+    EXPECT_EQ(b.query(place, later).value, a.query(place, later).value);
+    EXPECT_EQ(b.query(place, later).confidence, a.query(place, later).confidence);
+  }
+  // A discount by 0.5 at a grid corner (trilinear weight 1) halves both earlier passes' weight;
+  // the value they hold stays.
+  LearningParams proportional = on();
+  proportional.confident_passes = 2.0;  // the cap: up to it, the confidence is proportional to W
+  SkidMemory c(proportional, 0.0, 0.0);
+  const Eigen::Vector3d corner(0.0, 0.0, 0.0);
+  double odo_c = 0.0;
+  for (int k = 0; k < 5; ++k) c.update(corner, Eigen::Vector2d(0.01, -0.05), 0.01, odo_c += 0.01);
+  c.commit_all();
+  for (int k = 0; k < 5; ++k) c.update(corner, Eigen::Vector2d(0.03, 0.02), 0.01, odo_c += 0.01);
+  odo_c += 1.01 * on().pass_gap;
+  SkidMemory::Place at_corner;
+  ASSERT_TRUE(c.locate(corner, at_corner));
+  const SkidMemorySample full = c.settle(at_corner, odo_c);
+  c.discount_update(at_corner, 0.5, Eigen::Vector2d(1.0, 1.0), 0.0, odo_c, 1.0);  // distance 0: nothing added
+  const SkidMemorySample half = c.query(at_corner, odo_c);
+  EXPECT_NEAR(half.value[0], full.value[0], 1e-15);
+  EXPECT_NEAR(half.value[1], full.value[1], 1e-15);
+  EXPECT_NEAR(half.value[0], 0.02, 1e-12);  // the two passes' mean: both were discounted alike
+  EXPECT_NEAR(half.confidence, 0.5 * full.confidence, 1e-12);
+}
+
 }  // namespace
 }  // namespace vfo

@@ -168,6 +168,13 @@ class SkidMemory {
   /// w_k the corner's trilinear weight; factor ∈ [0, 1]. Never allocates or throws.
   void discount(const Eigen::Vector3d& pose, double factor) noexcept;
   void discount(const Place& place, double factor) noexcept;
+  /// The learning step's pair, two walks over the corners instead of three: settle() joins the
+  /// earlier passes the corners hold to their values (what query() adds on the fly, and update()
+  /// and discount() on their next touch) and returns query()'s answer there; discount_update() then
+  /// discounts (factor 1: none) and adds `value`, as discount() followed by update() would.
+  SkidMemorySample settle(const Place& place, double odometer) noexcept;
+  void discount_update(const Place& place, double factor, const Eigen::Vector2d& value, double distance,
+                       double odometer, double weight) noexcept;
   /// Ends every pass: what they taught joins the values (done by save and by a loop's reset).
   /// O(1): the passes under way are marked as earlier ones and join on their next use.
   void commit_all() noexcept;
