@@ -65,11 +65,41 @@ def rms_after_learning_laps(trace: Any, *, n: int = LEARNING_LAPS) -> float:
     return float(np.sqrt(np.mean(e ** 2))) if e.size else float("nan")
 
 
+RATIO_TARGET = 0.2  # the ratio_on_off the learning section measures the transients against
+
+
+def transient_budget(trace: Any, *, ratio: float = RATIO_TARGET) -> dict[str, float]:
+    """How much of ratio_on_off the switch-on transients hold: ON frames within STEADY_SETTLE s of a
+    switch against the rest of ON (frames t >= 0).
+
+    Returns ``transient_share``, their share of ON's squared error; ``ratio_floor``, the ratio_on_off
+    that would be left with a zero error everywhere else ON (no steady-state improvement goes below
+    it); ``steady_for_ratio``, the steady-state RMS ON [m] at which ratio_on_off would be ``ratio``
+    with the transients as they are (NaN if the transients alone are above it, or nothing is ON/OFF).
+    """
+    whole = metrics.window_mask(trace, settle=0.0)
+    steady = metrics.window_mask(trace, settle=STEADY_SETTLE)
+    comp = np.asarray(trace["compensation"], dtype=bool)
+    sq = np.asarray(trace["e_norm"], dtype=float) ** 2
+    on, off = whole & comp, whole & ~comp
+    transient, rest = on & ~steady, on & steady
+    nan = float("nan")
+    if not (on.any() and off.any()):
+        return {"transient_share": nan, "ratio_floor": nan, "steady_for_ratio": nan}
+    s_transient, s_on = float(sq[transient].sum()), float(sq[on].sum())
+    rms_off = float(np.sqrt(sq[off].mean()))
+    floor = float(np.sqrt(s_transient / on.sum()) / rms_off)
+    room = ratio ** 2 * rms_off ** 2 * on.sum() - s_transient
+    steady_needed = float(np.sqrt(room / rest.sum())) if room >= 0.0 and rest.any() else nan
+    return {"transient_share": s_transient / s_on if s_on > 0.0 else nan, "ratio_floor": floor,
+            "steady_for_ratio": steady_needed}
+
+
 def _figures(trace: Any) -> dict[str, float]:
     steady = metrics.on_off(trace, settle=STEADY_SETTLE)
     whole = metrics.on_off(trace, settle=0.0)
     return {"steady_on": steady["rms_on"], "ratio_on_off": whole["rms_on"] / whole["rms_off"],
-            "after_laps": rms_after_learning_laps(trace)}
+            "after_laps": rms_after_learning_laps(trace), **transient_budget(trace)}
 
 
 def learned_map(ground: str, seed: int, path: Path) -> tuple[dict[str, float], dict[str, float], dict[str, Any],
@@ -194,6 +224,21 @@ def learning_section(results: Path, *, grounds: tuple[str, ...] = ("A", "B", "C"
         lines.append(f"| {g} | {1e3 * off['steady_on']:.2f} | {1e3 * on['steady_on']:.2f} | "
                      f"{1e3 * off['after_laps']:.2f} | {1e3 * on['after_laps']:.2f} | "
                      f"{off['ratio_on_off']:.3f} | {on['ratio_on_off']:.3f} |")
+    lines += ["", f"What the switch-on transients leave to learning (learning on): their share of ON's squared error "
+              f"(the first {STEADY_SETTLE:g} s after each switch on), the ratio_on_off they alone would give with a "
+              "zero error everywhere else ON (no steady-state gain goes below it), and the steady-state RMS ON at "
+              f"which ratio_on_off would be {RATIO_TARGET:g} with the transients as they are, beside the one reached. "
+              "The transient after a switch on starts from the error the OFF interval left and decays at the "
+              "loop's own rate (`controller.kp`); the memory feeds from the first frame ON but does not undo that error "
+              "faster.", "",
+              "| ground | transients' share of ON's squared error | ratio_on_off from the transients alone | "
+              f"steady RMS ON for ratio_on_off {RATIO_TARGET:g} [mm] | steady RMS ON reached [mm] |",
+              "|---|---:|---:|---:|---:|"]
+    for g, _off, on in rows:
+        need = on["steady_for_ratio"]
+        need_text = f"{1e3 * need:.2f}" if np.isfinite(need) else "— (transients alone above it)"
+        lines.append(f"| {g} | {100 * on['transient_share']:.0f} % | {on['ratio_floor']:.3f} | {need_text} | "
+                     f"{1e3 * on['steady_on']:.2f} |")
     laps_fig = laps_figure(traces, results / "fig_learning_laps.png")
     lines += ["", "RMS ‖e*‖ per lap of the reference (the laps at least half ON): the memory learns over its "
               "first laps ON and keeps what it learned over the OFF interval; the first lap after each "

@@ -32,6 +32,11 @@ def test_learning_section_on_c(tmp_path):
     assert after_on < steady_on  # and what is left after its first laps is less again
     assert after_on < 0.8 * after_off
     assert ratio_on < ratio_off
+    budget = re.search(r"^\| C \| (\d+) % \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \|$", text, re.M)
+    assert budget, text
+    share, floor, needed, reached = map(float, budget.groups())
+    assert 0 < share < 100 and 0.0 < floor < ratio_on and reached == steady_on
+    assert (needed < reached) == (ratio_on > learning_report.RATIO_TARGET)  # the same verdict two ways
     assert (tmp_path / "fig_learning_map.png").stat().st_size > 10_000
     assert (tmp_path / "fig_learning_laps.png").stat().st_size > 10_000
     assert "fig_learning_laps.png" in text and "fig_learning_map.png" in text
@@ -94,3 +99,45 @@ def test_a_path_whose_heading_does_not_accumulate_is_one_lap_and_draws_an_empty_
     assert np.isnan(learning_report.rms_after_learning_laps(trace))
     out = learning_report.laps_figure({"L": (trace, trace)}, tmp_path / "laps.png")  # no warning raised
     assert out.stat().st_size > 1_000
+
+
+def _schedule_trace(transient: float, steady: float, off: float) -> dict[str, np.ndarray]:
+    """Table 1 at 64 Hz: ‖e*‖ = `transient` over the first 2 s of each ON interval, `steady` over the
+    rest of ON, `off` while OFF (the warm-up before t = 0 at 1 m: never counted)."""
+    t = (np.arange(-10 * 64, 80 * 64) + 0.5) / 64.0
+    on = ((t >= 20) & (t < 40)) | ((t >= 60) & (t < 80))
+    first = on & (((t >= 20) & (t < 22)) | ((t >= 60) & (t < 62)))
+    e = np.where(t < 0, 1.0, np.where(first, transient, np.where(on, steady, off)))
+    return {"t": t, "compensation": on, "e_norm": e}
+
+
+def test_transient_budget_is_the_share_floor_and_steady_state_the_ratio_needs():
+    a, b, c = 0.02, 0.005, 0.04
+    budget = learning_report.transient_budget(_schedule_trace(a, b, c), ratio=0.2)
+    n_t, n_r = 2 * 2 * 64, 2 * 18 * 64  # ON frames in the transients, in the rest
+    n_on = n_t + n_r
+    assert budget["transient_share"] == pytest.approx(a**2 * n_t / (a**2 * n_t + b**2 * n_r), rel=1e-12)
+    assert budget["ratio_floor"] == pytest.approx(np.sqrt(a**2 * n_t / n_on) / c, rel=1e-12)
+    assert budget["steady_for_ratio"] == pytest.approx(np.sqrt((0.2**2 * c**2 * n_on - a**2 * n_t) / n_r), rel=1e-12)
+    # With the ratio the trace has, the steady state it needs is the one it has.
+    ratio = np.sqrt((a**2 * n_t + b**2 * n_r) / n_on) / c
+    assert learning_report.transient_budget(_schedule_trace(a, b, c), ratio=ratio)["steady_for_ratio"] == \
+        pytest.approx(b, rel=1e-9)
+    # Transients alone above the ratio: no steady state reaches it.
+    assert np.isnan(learning_report.transient_budget(_schedule_trace(0.2, b, c), ratio=0.2)["steady_for_ratio"])
+    # Nothing OFF: undefined.
+    never_off = _schedule_trace(a, b, c)
+    never_off["compensation"] = np.ones_like(never_off["compensation"])
+    assert np.isnan(learning_report.transient_budget(never_off)["ratio_floor"])
+
+
+def test_transient_budget_of_a_run_gives_back_its_own_steady_state():
+    from vfo_py import experiment
+
+    trace = experiment.run(config=learning_report._base_config(), ground="C", seed=1,
+                           overrides={"learning.enabled": True})
+    fig = learning_report._figures(trace)
+    again = learning_report.transient_budget(trace, ratio=fig["ratio_on_off"])
+    assert again["steady_for_ratio"] == pytest.approx(fig["steady_on"], rel=1e-9)
+    assert 0.0 < fig["ratio_floor"] < fig["ratio_on_off"]
+    assert 0.0 < fig["transient_share"] < 1.0
