@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -236,53 +237,87 @@ TEST(SkidMemory, CommitAllEndsEveryPassAtOnce) {
   EXPECT_EQ(m.query(pose, odometer).value, now.value);
 }
 
-// The learning step's pair: settle() answers as query() does; discount_update() with factor 1 adds
-// as update() does (bit for bit); with a factor it discounts every earlier pass the corners hold,
-// the one just over (not yet joined) included, and leaves the pass under way alone.
+// The learning step's pair against the calls it replaces, at a place inside a cell (trilinear
+// weights below 1) with a real sample and a discount together:
+//  - a corner with a pass under way: settle() leaves it out and alone, discount_update() scales only
+//    the earlier passes — bit for bit query(), discount(), update();
+//  - a corner whose earlier pass is over but not joined: settle() joins it, and the discount takes
+//    it too — bit for bit query(), then commit_all() (which makes discount() take it), discount(),
+//    update(); discount_update() without settle() first joins it the same way.
 TEST(SkidMemory, SettleAndDiscountUpdateAreQueryDiscountAndUpdate) {
-  const Eigen::Vector3d pose(0.3, 0.1, -0.2);
-  const auto taught = [&](SkidMemory& m, double& odometer) {
-    for (int k = 0; k < 20; ++k) m.update(pose, Eigen::Vector2d(0.01, -0.05), 0.01, odometer += 0.01);
-    m.commit_all();
-    for (int k = 0; k < 20; ++k) m.update(pose, Eigen::Vector2d(0.03, 0.02), 0.01, odometer += 0.01);
-    odometer += 1.01 * on().pass_gap;  // that second pass is over, not joined yet
+  const Eigen::Vector3d pose(0.3, 0.113, -0.187);  // not on a corner
+  const Eigen::Vector2d sample(-0.02, 0.07);
+  const auto same = [](const SkidMemory& x, const SkidMemory& y, const SkidMemory::Place& at, double odometer) {
+    for (double later : {odometer, odometer + 1.01 * on().pass_gap}) {
+      const SkidMemorySample p = x.query(at, later), q = y.query(at, later);
+      EXPECT_EQ(p.value, q.value) << later;
+      EXPECT_EQ(p.confidence, q.confidence) << later;
+    }
   };
-  SkidMemory a(on(), 0.0, 0.0), b(on(), 0.0, 0.0);
-  double odo_a = 0.0, odo_b = 0.0;
-  taught(a, odo_a);
-  taught(b, odo_b);
-  SkidMemory::Place place;
-  ASSERT_TRUE(a.locate(pose, place));
-  const SkidMemorySample asked = a.query(place, odo_a);
-  const SkidMemorySample settled = b.settle(place, odo_b);
-  EXPECT_EQ(settled.value, asked.value);
-  EXPECT_EQ(settled.confidence, asked.confidence);
-  ASSERT_GT(asked.confidence, 0.0);
-  a.update(place, Eigen::Vector2d(-0.02, 0.07), 0.004, odo_a, 0.6);
-  b.discount_update(place, 1.0, Eigen::Vector2d(-0.02, 0.07), 0.004, odo_b, 0.6);
-  for (double later : {odo_a, odo_a + 1.01 * on().pass_gap}) {
-    EXPECT_EQ(b.query(place, later).value, a.query(place, later).value);
-    EXPECT_EQ(b.query(place, later).confidence, a.query(place, later).confidence);
+  for (bool under_way : {true, false}) {
+    SCOPED_TRACE(under_way ? "a pass under way" : "an earlier pass not joined");
+    SkidMemory a(on(), 0.0, 0.0), b(on(), 0.0, 0.0), c(on(), 0.0, 0.0);
+    double odometer = 0.0;
+    for (SkidMemory* m : {&a, &b, &c}) {
+      double odo = 0.0;
+      for (int k = 0; k < 20; ++k) m->update(pose, Eigen::Vector2d(0.01, -0.05), 0.01, odo += 0.01);
+      m->commit_all();
+      for (int k = 0; k < 20; ++k) m->update(pose, Eigen::Vector2d(0.03, 0.02), 0.01, odo += 0.01);
+      if (!under_way) odo += 1.01 * on().pass_gap;  // that pass is over, not joined yet
+      odometer = odo;
+    }
+    SkidMemory::Place place;
+    ASSERT_TRUE(a.locate(pose, place));
+    ASSERT_LT(*std::max_element(place.weight, place.weight + 8), 0.9);
+    const SkidMemorySample asked = a.query(place, odometer);
+    const SkidMemorySample settled = b.settle(place, odometer);
+    EXPECT_EQ(settled.value, asked.value);
+    EXPECT_EQ(settled.confidence, asked.confidence);
+    ASSERT_GT(asked.confidence, 0.0);
+    // The pass under way is not part of the answer: the earlier one alone (0.01, -0.05).
+    if (under_way) EXPECT_NEAR(asked.value[0], 0.01, 1e-12);
+    if (!under_way) a.commit_all();
+    a.discount(place, 0.3);
+    a.update(place, sample, 0.004, odometer, 0.6);
+    b.discount_update(place, 0.3, sample, 0.004, odometer, 0.6);
+    c.discount_update(place, 0.3, sample, 0.004, odometer, 0.6);  // no settle() first
+    same(a, b, place, odometer);
+    same(c, b, place, odometer);
+    // And the discount did act (factor 1 would not): the new sample weighs more against the
+    // discounted passes, the value is nearer to it than without the discount.
+    SkidMemory d(on(), 0.0, 0.0);
+    double odo = 0.0;
+    for (int k = 0; k < 20; ++k) d.update(pose, Eigen::Vector2d(0.01, -0.05), 0.01, odo += 0.01);
+    d.commit_all();
+    for (int k = 0; k < 20; ++k) d.update(pose, Eigen::Vector2d(0.03, 0.02), 0.01, odo += 0.01);
+    if (!under_way) odo += 1.01 * on().pass_gap;
+    d.settle(place, odo);
+    d.discount_update(place, 1.0, sample, 0.004, odo, 0.6);
+    const double later = odometer + 1.01 * on().pass_gap;
+    EXPECT_GT(b.query(place, later).value[1], d.query(place, later).value[1] + 1e-4);
   }
-  // A discount by 0.5 at a grid corner (trilinear weight 1) halves both earlier passes' weight;
-  // the value they hold stays.
+}
+
+// A discount by 0.5 at a grid corner (trilinear weight 1) after settle() halves the weight of both
+// earlier passes, the one just over included; the value they hold, their mean, stays.
+TEST(SkidMemory, DiscountAfterSettleTakesThePassJustOver) {
   LearningParams proportional = on();
   proportional.confident_passes = 2.0;  // the cap: up to it, the confidence is proportional to W
   SkidMemory c(proportional, 0.0, 0.0);
   const Eigen::Vector3d corner(0.0, 0.0, 0.0);
-  double odo_c = 0.0;
-  for (int k = 0; k < 5; ++k) c.update(corner, Eigen::Vector2d(0.01, -0.05), 0.01, odo_c += 0.01);
+  double odo = 0.0;
+  for (int k = 0; k < 5; ++k) c.update(corner, Eigen::Vector2d(0.01, -0.05), 0.01, odo += 0.01);
   c.commit_all();
-  for (int k = 0; k < 5; ++k) c.update(corner, Eigen::Vector2d(0.03, 0.02), 0.01, odo_c += 0.01);
-  odo_c += 1.01 * on().pass_gap;
-  SkidMemory::Place at_corner;
-  ASSERT_TRUE(c.locate(corner, at_corner));
-  const SkidMemorySample full = c.settle(at_corner, odo_c);
-  c.discount_update(at_corner, 0.5, Eigen::Vector2d(1.0, 1.0), 0.0, odo_c, 1.0);  // distance 0: nothing added
-  const SkidMemorySample half = c.query(at_corner, odo_c);
-  EXPECT_NEAR(half.value[0], full.value[0], 1e-15);
-  EXPECT_NEAR(half.value[1], full.value[1], 1e-15);
+  for (int k = 0; k < 5; ++k) c.update(corner, Eigen::Vector2d(0.03, 0.02), 0.01, odo += 0.01);
+  odo += 1.01 * proportional.pass_gap;
+  SkidMemory::Place at;
+  ASSERT_TRUE(c.locate(corner, at));
+  const SkidMemorySample full = c.settle(at, odo);
+  c.discount_update(at, 0.5, Eigen::Vector2d(1.0, 1.0), 0.0, odo, 1.0);  // distance 0: nothing added
+  const SkidMemorySample half = c.query(at, odo);
   EXPECT_NEAR(half.value[0], 0.02, 1e-12);  // the two passes' mean: both were discounted alike
+  EXPECT_NEAR(half.value[1], -0.015, 1e-12);
+  EXPECT_NEAR(full.value[0], 0.02, 1e-12);
   EXPECT_NEAR(half.confidence, 0.5 * full.confidence, 1e-12);
 }
 

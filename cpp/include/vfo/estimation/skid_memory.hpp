@@ -132,8 +132,8 @@ struct SkidMemorySample {
 class SkidMemory {
  public:
   /// A pose located on the grid: the 8 corners of its cell and their trilinear weights (Σ = 1),
-  /// and its position in the cell (for the derivative along a motion). One located pose serves a
-  /// query, a discount and an update at that pose.
+  /// and its position in the cell (for the derivative along a motion). One located pose serves
+  /// every read and write at that pose (the learning step's settle() and discount_update()).
   struct Place {
     int index[8];
     double weight[8];
@@ -168,10 +168,12 @@ class SkidMemory {
   /// w_k the corner's trilinear weight; factor ∈ [0, 1]. Never allocates or throws.
   void discount(const Eigen::Vector3d& pose, double factor) noexcept;
   void discount(const Place& place, double factor) noexcept;
-  /// The learning step's pair, two walks over the corners instead of three: settle() joins the
-  /// earlier passes the corners hold to their values (what query() adds on the fly, and update()
-  /// and discount() on their next touch) and returns query()'s answer there; discount_update() then
-  /// discounts (factor 1: none) and adds `value`, as discount() followed by update() would.
+  /// The learning step, two walks over a place's corners: settle() joins each corner's earlier
+  /// passes (those query() adds on the fly) to its value for good and returns query()'s answer
+  /// there; discount_update() then scales the earlier passes by 1 − (1 − factor)·w_k as discount()
+  /// does (factor 1: none) and adds `value` as update() does, in one walk. After settle() at the same
+  /// odometer the discount takes every earlier pass, the one just over included (discount() alone
+  /// takes only those commit_all() ended). Never allocate or throw.
   SkidMemorySample settle(const Place& place, double odometer) noexcept;
   void discount_update(const Place& place, double factor, const Eigen::Vector2d& value, double distance,
                        double odometer, double weight) noexcept;
