@@ -379,5 +379,36 @@ TEST(SkidLearning, LearningALittleWhereTheWheelsSlideWithALeadHelpsOnCAndIsSafe)
   EXPECT_LE(with_map, alone);
 }
 
+// A second run from the first one's map (the robot that runs its path again, `learning.map_file`),
+// with the slide option: on C its ratio_on_off meets 0.2, which no first run does (the switch-on
+// transients hold it: the learning report's budget), and A and B stay within today's figures + 5 %.
+// Measured (run 1 vision seed 1, run 2 seed 2): C 6.60 / 0.211 then 5.89 / 0.197 (the defaults 7.04 /
+// 0.222 then 7.02 / 0.227); A 1.88 then 1.71 mm, B 2.28 then 2.26 mm. Other seed pairs (3→4, 5→6, 7→8)
+// give C 0.196, 0.200, 0.195: at the target, with no margin (a third run: 0.184–0.195).
+TEST(SkidLearning, TheSlideOptionMeetsTheRatioOnCFromASecondRun) {
+  for (const char* g : {"A", "B", "C"}) {
+    SCOPED_TRACE(g);
+    ExperimentConfig first = config_on(g, true);
+    first.experiment.loop.learning.slide_weight = 0.05;
+    first.experiment.loop.learning.lead = 0.05;
+    first.experiment.loop.learning.save_file = ::testing::TempDir() + "skid_map_first_run_" + g + ".txt";
+    const Rms one = rms_of(run(first, 1));
+    ExperimentConfig second = first;
+    second.experiment.loop.learning.map_file = first.experiment.loop.learning.save_file;
+    second.experiment.loop.learning.save_file.clear();
+    const Rms two = rms_of(run(second, 2));
+    std::printf("%s with the slide option: run 1 %.2f mm / %.3f, run 2 from its map %.2f mm / %.3f\n", g,
+                1e3 * one.on_steady, one.ratio(), 1e3 * two.on_steady, two.ratio());
+    EXPECT_LE(two.on_steady, one.on_steady);
+    if (std::string(g) == "C") {
+      EXPECT_LE(two.ratio(), 0.2);
+    } else {
+      const double today = std::string(g) == "A" ? 0.00293 : 0.00329;  // the observer alone (above)
+      EXPECT_LE(two.on_steady, 1.05 * today);
+      EXPECT_LE(two.ratio(), 0.2);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vfo
