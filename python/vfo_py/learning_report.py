@@ -88,6 +88,8 @@ def transient_budget(trace: Any, *, ratio: float = RATIO_TARGET) -> dict[str, fl
         return {"transient_share": nan, "ratio_floor": nan, "steady_for_ratio": nan}
     s_transient, s_on = float(sq[transient].sum()), float(sq[on].sum())
     rms_off = float(np.sqrt(sq[off].mean()))
+    if not rms_off > 0.0:
+        return {"transient_share": nan, "ratio_floor": nan, "steady_for_ratio": nan}
     floor = float(np.sqrt(s_transient / on.sum()) / rms_off)
     room = ratio ** 2 * rms_off ** 2 * on.sum() - s_transient
     steady_needed = float(np.sqrt(room / rest.sum())) if room >= 0.0 and rest.any() else nan
@@ -228,15 +230,16 @@ def learning_section(results: Path, *, grounds: tuple[str, ...] = ("A", "B", "C"
               f"(the first {STEADY_SETTLE:g} s after each switch on), the ratio_on_off they alone would give with a "
               "zero error everywhere else ON (no steady-state gain goes below it), and the steady-state RMS ON at "
               f"which ratio_on_off would be {RATIO_TARGET:g} with the transients as they are, beside the one reached. "
-              "The transient after a switch on starts from the error the OFF interval left and decays at the "
-              "loop's own rate (`controller.kp`); the memory feeds from the first frame ON but does not undo that error "
-              "faster.", "",
+              "Those first seconds hold the loop's recovery from the error the OFF interval left (and, on "
+              "the paper's circle, one lap: on C the first crossing of the low-grip patch too); learning "
+              "shortens the recovery little, so the ratio_on_off target mostly asks of the steady state.", "",
               "| ground | transients' share of ON's squared error | ratio_on_off from the transients alone | "
               f"steady RMS ON for ratio_on_off {RATIO_TARGET:g} [mm] | steady RMS ON reached [mm] |",
               "|---|---:|---:|---:|---:|"]
     for g, _off, on in rows:
         need = on["steady_for_ratio"]
-        need_text = f"{1e3 * need:.2f}" if np.isfinite(need) else "— (transients alone above it)"
+        need_text = (f"{1e3 * need:.2f}" if np.isfinite(need) else
+                     "— (transients alone above it)" if on["ratio_floor"] > RATIO_TARGET else "—")
         lines.append(f"| {g} | {100 * on['transient_share']:.0f} % | {on['ratio_floor']:.3f} | {need_text} | "
                      f"{1e3 * on['steady_on']:.2f} |")
     laps_fig = laps_figure(traces, results / "fig_learning_laps.png")

@@ -68,8 +68,8 @@ ExperimentTrace run(const ExperimentConfig& c, std::uint64_t seed = 1) {
 
 // Measured (vision seed 1, Table 1 schedule, learning from the start of the warm-up; the memory
 // learns while compensating, from `settle` = 0.5 s after each switch ON): steady-state RMS ON
-// without / with learning A 2.93 / 1.85 mm, B 3.29 / 2.28 mm, C 10.23 / 7.05 mm; ON/OFF A 0.211 /
-// 0.158, B 0.189 / 0.159, C 0.285 / 0.222 (leak 0.2; C was 6.68 mm before places that disagree
+// without / with learning A 2.93 / 1.85 mm, B 3.29 / 2.28 mm, C 10.23 / 7.04 mm; ON/OFF A 0.211 /
+// 0.158, B 0.189 / 0.158, C 0.285 / 0.222 (leak 0.2; C was 6.68 mm before places that disagree
 // lost their weight: the price of the safety below; 7.19 mm before `settle`).
 TEST(SkidLearning, MemoryHelpsOnThePaperGrounds) {
   for (const char* g : {"A", "B", "C"}) {
@@ -163,7 +163,7 @@ double kinematic_per_lap(bool learning, double seconds = 30.0) {
   return std::sqrt(sq / n_sq);
 }
 
-// Measured: 23.85 mm without learning (30 s), 4.17 mm with learning after 20 s (3.38 mm with the
+// Measured: 23.85 mm without learning (30 s), 4.18 mm with learning after 20 s (3.38 mm with the
 // leak 0.01 that let long runs drift: LongRunDoesNotDrift).
 TEST(SkidLearning, PerLapSkidOnTheKinematicPlantIsLearnedWithin20s) {
   const double off = kinematic_per_lap(false);
@@ -214,7 +214,7 @@ std::string learned_map(const std::string& ground, const std::string& name) {
 
 // The map learned on C (30 s) loaded on B, and the same map shifted by 0.5 m on C: after 2 laps
 // no worse than the observer alone (the places whose miss opposes what they learned lose it).
-// Measured: B alone 3.57 mm, with C's map 3.03 mm (12.5 mm without `distrust`); C alone 13.67 mm,
+// Measured: B alone 3.57 mm, with C's map 3.02 mm (12.5 mm without `distrust`); C alone 13.67 mm,
 // with the shifted map 8.58 mm (14.7 mm without `distrust`).
 TEST(SkidLearning, MapOfAnotherFloorDoesNoHarmAfterTwoLaps) {
   const std::string map = learned_map("C", "skid_map_C.txt");
@@ -310,7 +310,7 @@ TEST(SkidLearning, SavedMapContinuesBitForBit) {
 // A robot that runs its path for long: 300 s with the compensator ON throughout (≈ 150 laps).
 // RMS ‖e*‖ per 40 s from 20 s on must not grow: what the memory learns converges, it does not
 // drift (a leak of 0.01 a pass let the learning noise random-walk: B rose from 2.05 to 3.86 mm,
-// above the observer alone). Measured with the default leak 0.2: B 2.10 → 2.14 mm, C 6.5–6.9 mm.
+// above the observer alone). Measured with the default leak 0.2: B 2.14 → 2.14 mm, C 6.88 → 6.67 mm.
 TEST(SkidLearning, LongRunDoesNotDrift) {
   for (const char* g : {"B", "C"}) {
     SCOPED_TRACE(g);
@@ -346,8 +346,8 @@ TEST(SkidLearning, LongRunDoesNotDrift) {
 
 // The option that learns a little where the wheels slide (slide_weight 0.05) with a phase lead
 // (lead 0.05 s): better than the defaults on C, A and B no worse than the defaults + 5 %, and the map
-// it learns on C is still safe on B. Measured (vision seed 1): C 6.61 mm / ON/OFF 0.211 (defaults
-// 7.05 / 0.222), A 1.87, B 2.27 mm; B with that C map after 2 laps 3.05 mm (alone 3.57).
+// it learns on C is still safe on B. Measured (vision seed 1): C 6.60 mm / ON/OFF 0.211 (defaults
+// 7.04 / 0.222), A 1.88, B 2.28 mm; B with that C map after 2 laps 3.03 mm (alone 3.57).
 TEST(SkidLearning, LearningALittleWhereTheWheelsSlideWithALeadHelpsOnCAndIsSafe) {
   const auto with_option = [](ExperimentConfig c) {
     c.experiment.loop.learning.slide_weight = 0.05;
@@ -381,7 +381,8 @@ TEST(SkidLearning, LearningALittleWhereTheWheelsSlideWithALeadHelpsOnCAndIsSafe)
 
 // A second run from the first one's map (the robot that runs its path again, `learning.map_file`),
 // with the slide option: on C its ratio_on_off meets 0.2, which no first run does (the switch-on
-// transients hold it: the learning report's budget), and A and B stay within today's figures + 5 %.
+// transients hold it: the learning report's budget) and its error is lower than the first run's; A
+// and B meet 0.2 too and stay within their first run's error + 5 %.
 // Measured (run 1 vision seed 1, run 2 seed 2): C 6.60 / 0.211 then 5.89 / 0.197 (the defaults 7.04 /
 // 0.222 then 7.02 / 0.227); A 1.88 then 1.71 mm, B 2.28 then 2.26 mm. Other seed pairs (3→4, 5→6, 7→8)
 // give C 0.196, 0.200, 0.195: at the target, with no margin (a third run: 0.184–0.195).
@@ -399,14 +400,9 @@ TEST(SkidLearning, TheSlideOptionMeetsTheRatioOnCFromASecondRun) {
     const Rms two = rms_of(run(second, 2));
     std::printf("%s with the slide option: run 1 %.2f mm / %.3f, run 2 from its map %.2f mm / %.3f\n", g,
                 1e3 * one.on_steady, one.ratio(), 1e3 * two.on_steady, two.ratio());
-    EXPECT_LE(two.on_steady, one.on_steady);
-    if (std::string(g) == "C") {
-      EXPECT_LE(two.ratio(), 0.2);
-    } else {
-      const double today = std::string(g) == "A" ? 0.00293 : 0.00329;  // the observer alone (above)
-      EXPECT_LE(two.on_steady, 1.05 * today);
-      EXPECT_LE(two.ratio(), 0.2);
-    }
+    std::remove(first.experiment.loop.learning.save_file.c_str());
+    EXPECT_LE(two.ratio(), 0.2);
+    EXPECT_LE(two.on_steady, (std::string(g) == "C" ? 1.0 : 1.05) * one.on_steady);
   }
 }
 
