@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -87,7 +88,12 @@ bool SkidMemory::locate(const Eigen::Vector3d& pose, Place& c) const noexcept {
   if (!(fx >= 0.0 && fy >= 0.0 && fx < n_ - 1 && fy < n_ - 1)) return false;
   // The heading in bins, wrapped to [0, bins) (a rounding to exactly `bins` wraps to bin 0 below).
   double fh = pose[0] * bins_per_radian_;
-  fh -= nh_ * std::floor(fh * inv_bins_);
+  // floor() by truncation (exact below 2^53 turns; |turns| < 1.6e8 here): cheaper than the libm call
+  // without SSE4.1.
+  const double turns = fh * inv_bins_;
+  double whole = static_cast<double>(static_cast<std::int64_t>(turns));
+  if (whole > turns) whole -= 1.0;
+  fh -= nh_ * whole;
   const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
   int ih0 = static_cast<int>(fh);
   const double ax = fx - ix, ay = fy - iy, ah = fh - ih0;

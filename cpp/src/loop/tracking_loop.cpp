@@ -223,8 +223,10 @@ void TrackingLoop::learn(const Eigen::Vector3d& measured) noexcept {
   const auto at = [&](std::int64_t i) -> LearnedFrame& { return learned_frame(i); };
   // Where the wheels slide: the skid the robot really had over the smoothing window ending at
   // this frame (measured displacement minus the commanded one), attributed to the window's centre.
-  std::int64_t first = newest;
-  while (first > begin && at(first - 1).t >= status_.t - p.smoothing_window) --first;
+  // (Frame times increase: the window's first frame only moves forward.)
+  learn_a_ = std::max(learn_a_, begin);
+  while (learn_a_ < newest && at(learn_a_).t < status_.t - p.smoothing_window) ++learn_a_;
+  const std::int64_t first = learn_a_;
   const LearnedFrame& a = at(first);
   const std::int64_t centre = (first + newest) / 2;
   const double span = status_.t - a.t;
@@ -345,7 +347,20 @@ void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Ve
   const Eigen::Vector2d value = clamped(m.value);
   status_.memory_correction = m.confidence * value;
   if (!compensation_) return;
-  const double cos_t = std::cos(pose_used[0]), sin_t = std::sin(pose_used[0]);
+  // cos and sin of the law's heading: the newest frame's (learn() wrote it, compensating) turned by
+  // the prediction's small step to the law's instant, or libm's without a frame.
+  double cos_t, sin_t;
+  const double step = measured != nullptr ? pose_used[0] - (*measured)[0] : 1.0;
+  if (std::abs(step) < 0.1) {
+    const LearnedFrame& f = learned_frame(frames_end_ - 1);
+    double c, s;
+    small_angle_cos_sin(step, c, s);
+    cos_t = f.cos_theta * c - f.sin_theta * s;
+    sin_t = f.sin_theta * c + f.cos_theta * s;
+  } else {
+    cos_t = std::cos(pose_used[0]);
+    sin_t = std::sin(pose_used[0]);
+  }
   const auto to_world = [&](const Eigen::Vector2d& v) {
     return Eigen::Vector2d(cos_t * v[0] - sin_t * v[1], sin_t * v[0] + cos_t * v[1]);
   };

@@ -180,12 +180,13 @@ class TrackingLoop {
   }
   /// A new window from the next frame on (at a reset and while not compensating).
   void start_window() noexcept {
-    window_begin_ = learn_c_ = learn_b_ = grip_scanned_ = frames_end_;
+    window_begin_ = learn_a_ = learn_c_ = learn_b_ = grip_scanned_ = frames_end_;
     last_slide_ = frames_end_ - 1;
     compensating_since_ = std::numeric_limits<double>::quiet_NaN();
   }
   std::int64_t frames_end_ = 0;    // the next frame's number
   std::int64_t window_begin_ = 0;  // the window's first frame
+  std::int64_t learn_a_ = 0;       // the first frame of the smoothing window ending at the newest
   std::int64_t learn_c_ = 0;       // the frame learned last (the Q-window's centre)
   std::int64_t learn_b_ = 0;       // the frame before the Q-window's start
   std::int64_t grip_scanned_ = 0;  // frames up to this one were checked for a slide
