@@ -100,7 +100,7 @@ def transient_budget(trace: Any, *, ratio: float = RATIO_TARGET) -> dict[str, fl
 def _figures(trace: Any) -> dict[str, float]:
     steady = metrics.on_off(trace, settle=STEADY_SETTLE)
     whole = metrics.on_off(trace, settle=0.0)
-    return {"steady_on": steady["rms_on"], "ratio_on_off": whole["rms_on"] / whole["rms_off"],
+    return {"steady_on": steady["rms_on"], "ratio_on_off": whole["ratio_on_off"],
             "after_laps": rms_after_learning_laps(trace), **transient_budget(trace)}
 
 

@@ -350,8 +350,8 @@ void TrackingLoop::apply_memory(const Eigen::Vector3d* measured, const Eigen::Ve
   // cos and sin of the law's heading: the newest frame's (learn() wrote it, compensating) turned by
   // the prediction's small step to the law's instant, or libm's without a frame.
   double cos_t, sin_t;
-  const double step = measured != nullptr ? pose_used[0] - (*measured)[0] : 1.0;
-  if (std::abs(step) < 0.1) {
+  const double step = measured != nullptr ? pose_used[0] - (*measured)[0] : 0.0;
+  if (measured != nullptr && std::abs(step) < 0.1) {
     const LearnedFrame& f = learned_frame(frames_end_ - 1);
     double c, s;
     small_angle_cos_sin(step, c, s);

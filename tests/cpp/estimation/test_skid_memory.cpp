@@ -275,7 +275,9 @@ TEST(SkidMemory, SettleAndDiscountUpdateAreQueryDiscountAndUpdate) {
     EXPECT_EQ(settled.confidence, asked.confidence);
     ASSERT_GT(asked.confidence, 0.0);
     // The pass under way is not part of the answer: the earlier one alone (0.01, -0.05).
-    if (under_way) EXPECT_NEAR(asked.value[0], 0.01, 1e-12);
+    if (under_way) {
+      EXPECT_NEAR(asked.value[0], 0.01, 1e-12);
+    }
     if (!under_way) a.commit_all();
     a.discount(place, 0.3);
     a.update(place, sample, 0.004, odometer, 0.6);
