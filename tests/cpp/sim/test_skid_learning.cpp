@@ -344,20 +344,22 @@ TEST(SkidLearning, LongRunDoesNotDrift) {
   }
 }
 
+// The option the next two tests measure: learning a little where the wheels slide, with a lead.
+ExperimentConfig with_slide_option(ExperimentConfig c) {
+  c.experiment.loop.learning.slide_weight = 0.05;
+  c.experiment.loop.learning.lead = 0.05;
+  return c;
+}
+
 // The option that learns a little where the wheels slide (slide_weight 0.05) with a phase lead
 // (lead 0.05 s): better than the defaults on C, A and B no worse than the defaults + 5 %, and the map
 // it learns on C is still safe on B. Measured (vision seed 1): C 6.60 mm / ON/OFF 0.211 (defaults
 // 7.04 / 0.222), A 1.88, B 2.28 mm; B with that C map after 2 laps 3.03 mm (alone 3.57).
 TEST(SkidLearning, LearningALittleWhereTheWheelsSlideWithALeadHelpsOnCAndIsSafe) {
-  const auto with_option = [](ExperimentConfig c) {
-    c.experiment.loop.learning.slide_weight = 0.05;
-    c.experiment.loop.learning.lead = 0.05;
-    return c;
-  };
   for (const char* g : {"A", "B", "C"}) {
     SCOPED_TRACE(g);
     const Rms defaults = rms_of(run(config_on(g, true)));
-    const Rms option = rms_of(run(with_option(config_on(g, true))));
+    const Rms option = rms_of(run(with_slide_option(config_on(g, true))));
     std::printf("%s steady-state RMS ON %.2f / %.2f mm, ON/OFF %.3f / %.3f (defaults / the option)\n", g,
                 1e3 * defaults.on_steady, 1e3 * option.on_steady, defaults.ratio(), option.ratio());
     if (std::string(g) == "C") {
@@ -368,11 +370,11 @@ TEST(SkidLearning, LearningALittleWhereTheWheelsSlideWithALeadHelpsOnCAndIsSafe)
       EXPECT_LE(option.ratio(), 1.05 * defaults.ratio());
     }
   }
-  ExperimentConfig learn_c = with_option(short_run("C", true, 30.0));
+  ExperimentConfig learn_c = with_slide_option(short_run("C", true, 30.0));
   learn_c.experiment.loop.learning.save_file = ::testing::TempDir() + "skid_map_C_option.txt";
   run(learn_c);
   const double alone = rms_after_two_laps(run(short_run("B", false)));
-  ExperimentConfig on_b = with_option(short_run("B", true));
+  ExperimentConfig on_b = with_slide_option(short_run("B", true));
   on_b.experiment.loop.learning.map_file = learn_c.experiment.loop.learning.save_file;
   const double with_map = rms_after_two_laps(run(on_b));
   std::printf("B alone %.3f mm, with the option's C map %.3f mm\n", 1e3 * alone, 1e3 * with_map);
@@ -389,9 +391,7 @@ TEST(SkidLearning, LearningALittleWhereTheWheelsSlideWithALeadHelpsOnCAndIsSafe)
 TEST(SkidLearning, TheSlideOptionMeetsTheRatioOnCFromASecondRun) {
   for (const char* g : {"A", "B", "C"}) {
     SCOPED_TRACE(g);
-    ExperimentConfig first = config_on(g, true);
-    first.experiment.loop.learning.slide_weight = 0.05;
-    first.experiment.loop.learning.lead = 0.05;
+    ExperimentConfig first = with_slide_option(config_on(g, true));
     first.experiment.loop.learning.save_file = ::testing::TempDir() + "skid_map_first_run_" + g + ".txt";
     const Rms one = rms_of(run(first, 1));
     ExperimentConfig second = first;
